@@ -16,7 +16,7 @@ FMU_DIR := target/fmu/HydroGenerator
 FMU    := target/fmu/HydroGenerator.fmu
 CLI    := target/release/hydrogenerator
 
-.PHONY: all fmu demo test test-rust test-c test-python venv demo-venv model-description bench study \
+.PHONY: all fmu demo test test-lint test-rust test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
   zig-toolchain portability-harness
 
@@ -151,10 +151,16 @@ demo: fmu demo-venv
 # then used by test-c, test-python and test-win64).
 WIN64_AUTO = $(shell tools/root.sh check >/dev/null 2>&1 && echo 1)
 test: WIN64 = $(WIN64_AUTO)
-test: test-rust test-c test-python test-portability test-win64
+test: test-lint test-rust test-c test-python test-portability test-win64
 
 test-rust:
 	$(CARGO) test --release --locked
+
+# The whole crate (library, CLI, tests, examples) is clippy-clean and formatted; a new warning
+# fails the suite. Crate-wide allowances and their reasons: Cargo.toml [lints.clippy].
+test-lint:
+	$(CARGO) fmt --check
+	$(CARGO) clippy --release --locked --all-targets -- -D warnings
 
 # The C test compiles against the official FMI 2.0 headers that fmpy ships.
 test-c: fmu venv

@@ -43,7 +43,7 @@ fn main() {
             sim.step(comm, &inputs).unwrap();
         }
         let dt = t0.elapsed().as_secs_f64();
-        let substeps = (sim_time / max_step) as f64;
+        let substeps = sim_time / max_step;
         println!(
             "{label:32}: {:8.3} µs per internal step, {:9.3} µs per communication step, real-time factor {:8.0}",
             dt / substeps * 1e6,

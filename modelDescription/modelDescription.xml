@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{72d70937-02a6-6844-088c-2a7cbbf47d92}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{95af5f04-5c14-a2d5-70f3-b989460d3c68}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -370,7 +370,7 @@
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="bearing.upper.pad_arc" valueReference="58" description="Pad arc of the upper tilting-pad bearing (Paper A: 25.9 deg)." causality="parameter" variability="fixed">
-      <Real unit="rad" min="0.01" max="6.2832" start="0.45204"/>
+      <Real unit="rad" min="0.01" max="6.283185307179586" start="0.45204"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="bearing.upper.pivot_offset" valueReference="59" description="Pivot offset (fraction of the arc from the leading edge) of the upper bearing." causality="parameter" variability="fixed">
@@ -454,7 +454,7 @@
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="bearing.lower.pad_arc" valueReference="68" description="Pad arc of the lower tilting-pad bearing (Paper A: 25.9 deg)." causality="parameter" variability="fixed">
-      <Real unit="rad" min="0.01" max="6.2832" start="0.45204"/>
+      <Real unit="rad" min="0.01" max="6.283185307179586" start="0.45204"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="bearing.lower.pivot_offset" valueReference="69" description="Pivot offset (fraction of the arc from the leading edge) of the lower bearing." causality="parameter" variability="fixed">

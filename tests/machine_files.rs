@@ -192,12 +192,8 @@ fn typical_mistakes_name_the_file_the_line_the_key_and_the_nearest_valid_key() {
 fn mkfifo(path: &Path) {
     let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
     // SAFETY: `c` is a valid NUL-terminated path for the duration of the call.
-    assert_eq!(
-        unsafe { libc::mkfifo(c.as_ptr(), 0o600) },
-        0,
-        "mkfifo {}",
-        path.display()
-    );
+    let rc = unsafe { libc::mkfifo(c.as_ptr(), 0o600) };
+    assert_eq!(rc, 0, "mkfifo {}", path.display());
 }
 
 /// A machine file whose upper bearing's coefficients are the text file `file`.

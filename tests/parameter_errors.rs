@@ -3,6 +3,9 @@
 //! the air gap, and an initial state whose gap is closed, are initialisation errors
 //! (fmi2Error with the reason), not a discarded first step. Each case through the library
 //! and, where the FMU adds a path of its own, through the FMU's C ABI.
+// The unsafe blocks are calls of the exported C ABI with arguments the test owns, or with
+// deliberately invalid ones the FMU must refuse; they are not annotated one by one.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

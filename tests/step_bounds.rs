@@ -5,6 +5,9 @@
 //! state stay, the run continues bit for bit as one that was never refused); the wall-clock
 //! bound on the calls is only a hang detector (10 s, against the hours of the defect), not a
 //! timing.
+// The unsafe blocks are calls of the exported C ABI with arguments the test owns, or with
+// deliberately invalid ones the FMU must refuse; they are not annotated one by one.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

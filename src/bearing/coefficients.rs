@@ -133,6 +133,7 @@ pub struct LocalModel {
 impl LocalModel {
     /// Value, ∂/∂ε and ∂/∂α of coefficient `c` from K± and dK±/dε at load angle α.
     #[inline]
+    #[allow(clippy::too_many_arguments)] // the local model's inputs, one per physical quantity
     pub fn eval(
         &self,
         c: Coefficient,

@@ -49,7 +49,7 @@ macro_rules! bearing_specs {
                 concat!($p, ".pad_arc"),
                 "rad",
                 0.01,
-                6.2832,
+                core::f64::consts::TAU,
                 0.452040,
                 concat!(
                     "Pad arc of the ",

@@ -189,8 +189,8 @@ mod tests {
 
     /// Single-DOF oscillator m q'' + k q = 0 against cos(ω t).
     fn sdof_error(rho: f64, steps_per_period: usize, periods: usize) -> f64 {
-        let (m, k) = (2.0, 50.0);
-        let w = (k / m as f64).sqrt();
+        let (m, k) = (2.0_f64, 50.0);
+        let w = (k / m).sqrt();
         let h = 2.0 * std::f64::consts::PI / w / steps_per_period as f64;
         let ga = GenAlpha::new(rho);
         let mm = DMatrix::from_element(1, 1, m);

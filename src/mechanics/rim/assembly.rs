@@ -294,7 +294,7 @@ impl RimModel {
     /// Circumferential mean (1/2π)∫u dφ of the radial displacement, from the shape functions.
     pub fn mean_radial(&self, u: &DVector<f64>) -> f64 {
         let s = &self.beam.section;
-        let w = &self.beam.cent / (s.rho * s.area * s.radius * s.radius);
+        let w = self.beam.cent / (s.rho * s.area * s.radius * s.radius);
         let sum: f64 = (0..self.nr)
             .map(|i| {
                 let j = (i + 1) % self.nr;
