@@ -86,9 +86,7 @@ fn clear_caches() {}
 fn substeps(machine: &Machine, v: &ParamValues, h: f64) -> f64 {
     let max_step = v.0["solver.max_step"];
     let rev_steps = match machine.model {
-        hydrogenerator::machine::ModelKind::TiltingPadRig => {
-            Some((v.0["rig.speed"], v.0["rig.steps_per_revolution"]))
-        }
+        hydrogenerator::machine::ModelKind::TiltingPadRig => Some((v.0["rig.speed"], v.0["rig.steps_per_revolution"])),
         hydrogenerator::machine::ModelKind::Rigid4Dof if v.0.get("bearing.model") == Some(&1.0) => {
             Some((4.0 * std::f64::consts::PI * 50.0 / v.0["pole.count"], 480.0))
         }
@@ -148,7 +146,10 @@ fn presets(opts: &Opts) -> Value {
             let v = values(&machine, &set);
             let mut per = serde_json::Map::new();
             for comm in [1e-3f64, 1e-2] {
-                per.insert(format!("{}ms", (comm * 1e3).round()), time_steps(&machine, &v, comm, t_sim, opts));
+                per.insert(
+                    format!("{}ms", (comm * 1e3).round()),
+                    time_steps(&machine, &v, comm, t_sim, opts),
+                );
             }
             entry.insert(label.into(), Value::Object(per));
         }

@@ -93,3 +93,32 @@ pub const PARSER_MESSAGE_CHARS: usize = 240;
 /// (`electrical::steady`): the bracket (< 2π wide) is halved until adjacent doubles or this
 /// many steps (2⁻¹⁰⁰ of the bracket is far below one ulp).
 pub const ELECTRICAL_START_BISECTION_STEPS: usize = 100;
+
+// ---- tilting-pad coefficient maps ----
+
+/// Largest precomputed coefficient-map file (`resources/bearing-maps/*.hgmap`) read [bytes]:
+/// 16 MiB.
+///
+/// A map file holds 112 + 8N bytes per grid point (local K, C, static force, N pad forces,
+/// each with its length prefix): the shipped maps (20 × 16 points, 8 pads) are 56 kB, and the
+/// largest map the parameter ranges admit (`bearing.*.map_n_eps` = `map_n_alpha` = 200,
+/// `pads` = 32) is 14.7 MB, so every admissible map fits and no file can make the library
+/// read more.
+pub const BEARING_MAP_FILE_MAX_BYTES: u64 = 16 << 20;
+
+/// Largest number of threads a coefficient map is computed on (its load angles split
+/// between them; at most `map_n_alpha`, at most the cores available).
+///
+/// Why 16: the pad solver's columns are independent and the speed-up is close to linear in
+/// the cores; beyond 16 the threads' start-up and each thread's copy of the pad grids (≈ 1 MB
+/// for the finest admissible mesh) buy little for a map of 16 load angles by default.
+pub const BEARING_MAP_THREADS: usize = 16;
+
+/// Most coefficient maps kept in the process-wide cache (`bearing::map_cache`); beyond it the
+/// oldest leaves the cache.
+///
+/// Why 16: a map of the default grid is ≈ 60 kB (the largest admissible ≈ 15 MB); a process
+/// runs a handful of bearing geometries (two per machine, often one), so 16 keeps every
+/// geometry of a sweep over a few machines while bounding the cache at 16 maps whatever a
+/// master instantiates.
+pub const BEARING_MAP_CACHE_ENTRIES: usize = 16;

@@ -500,6 +500,126 @@ fn the_refactorisation_policy_factorises_where_it_says() {
 }
 
 #[test]
+fn across_steps_keeps_the_tangent_over_communication_steps_until_the_policy_refreshes_it() {
+    let sys0 = Linear::new(m1(1.0), m1(0.1), m1(4.0));
+    let start = || {
+        let mut s = State::zeros(1, 0);
+        s.x.q[0] = 1.0;
+        s
+    };
+    // a linear system without drift measure: one factorisation for the whole run
+    let (mut sys, mut s) = (sys0.clone(), start());
+    let mut st = Stepper::new(0.9, Refactorisation::across_steps());
+    for _ in 0..5 {
+        st.advance(&mut sys, &mut s, 0.04, 0.01).unwrap();
+    }
+    assert_eq!((st.stats().substeps, st.stats().factorisations), (20, 1));
+    assert_eq!(sys.factorisations, 1);
+    // the same trajectory as a fresh tangent at every sub-step (the first iteration is exact)
+    let (mut sys2, mut s2) = (sys0.clone(), start());
+    let mut st2 = Stepper::new(0.9, Refactorisation::default());
+    for _ in 0..5 {
+        st2.advance(&mut sys2, &mut s2, 0.04, 0.01).unwrap();
+    }
+    assert!((s.x.q[0] - s2.x.q[0]).abs() <= 1e-12, "{} vs {}", s.x.q[0], s2.x.q[0]);
+    // a new sub-step length refactorises, and so does an invalidation (new matrices)
+    st.advance(&mut sys, &mut s, 0.01, 0.005).unwrap();
+    assert_eq!(st.stats().factorisations, 2);
+    st.invalidate();
+    st.advance(&mut sys, &mut s, 0.01, 0.005).unwrap();
+    assert_eq!(st.stats().factorisations, 3);
+    // with the drift measure (the velocity, scale 1): refreshed when it moves by 2 %, fewer
+    // factorisations than the within-step policy's one per communication step
+    let (mut sys, mut s) = (sys0.clone(), start());
+    sys.drift_of = Some(0);
+    let mut st = Stepper::new(0.9, Refactorisation::across_steps());
+    for _ in 0..40 {
+        st.advance(&mut sys, &mut s, 0.01, 0.01).unwrap();
+    }
+    let f = st.stats().factorisations;
+    assert!(f > 2 && f < 40, "{f} factorisations over 40 communication steps");
+    // the convergence-rate test: a stiff cubic makes the kept tangent slow, and the next
+    // sub-step starts with a fresh one
+    let mut sys = Linear::new(m1(0.1), m1(0.1), m1(10.0));
+    sys.cubic = 1e3;
+    let mut s = start();
+    let mut st = Stepper::new(0.9, Refactorisation::across_steps());
+    st.consistent_rates(&mut sys, &mut s).unwrap();
+    for _ in 0..20 {
+        st.advance(&mut sys, &mut s, 0.01, 0.01)
+            .unwrap_or_else(|e| panic!("{e:?}"));
+    }
+    let f = st.stats().factorisations;
+    assert!(
+        f > 2 && f <= 40,
+        "{f} factorisations over 20 sub-steps of a stiff cubic"
+    );
+}
+
+/// Run `steps` communication steps of 0.013 with sub-steps of at most 0.005.
+fn advance_n(st: &mut Stepper, sys: &mut Linear, s: &mut State, steps: usize) {
+    for _ in 0..steps {
+        st.advance(sys, s, 0.013, 0.005).unwrap();
+    }
+}
+
+#[test]
+fn save_and_restore_are_bit_exact_when_the_tangent_is_kept_across_steps() {
+    let make = || {
+        let mut s = Linear::new(m1(1.0), m1(0.1), m1(10.0));
+        s.cubic = 20.0;
+        s.b = DMatrix::from_row_slice(1, 1, &[0.3]);
+        s.a1 = m1(-2.0);
+        s.d = m1(1.0);
+        s
+    };
+    let mut sys = make();
+    let mut s = State::zeros(1, 1);
+    s.x.q[0] = 0.5;
+    s.y[0] = 0.1;
+    let mut st = Stepper::new(0.8, Refactorisation::across_steps());
+    st.consistent_rates(&mut sys, &mut s).unwrap();
+    advance_n(&mut st, &mut sys, &mut s, 7);
+    let mut w = Writer::default();
+    s.save(&mut w);
+    st.save(&mut w);
+    let (s2, stats2, lin2) = {
+        let (mut s2, mut st2, mut sys2) = (s.clone(), st.clone(), sys.clone());
+        advance_n(&mut st2, &mut sys2, &mut s2, 9);
+        (s2, st2.stats(), st2.linearisation().clone())
+    };
+    // the kept tangent is not the one of the restore point: a restore that simply
+    // refactorised there would differ in the last bits (the iteration is modified Newton)
+    let mut sf = s.clone();
+    let mut stf = st.clone();
+    stf.invalidate();
+    let mut sysf = sys.clone();
+    advance_n(&mut stf, &mut sysf, &mut sf, 9);
+    // (a restore that merely invalidated would factorise anew where the straight run keeps
+    // its tangent: another policy state and other counters)
+    assert_ne!(stf.stats(), stats2);
+    assert_ne!(*stf.linearisation(), lin2);
+    // restored into fresh objects: bit for bit the straight run
+    let mut r = Reader::new(&w.0);
+    let mut s3 = State::load(&mut r, 1, 1).unwrap();
+    let mut st3 = Stepper::new(0.8, Refactorisation::across_steps());
+    st3.load(&mut r).unwrap();
+    r.finish().unwrap();
+    let mut sys3 = make();
+    advance_n(&mut st3, &mut sys3, &mut s3, 9);
+    assert_eq!(s3, s2, "restored run differs");
+    assert_eq!(st3.stats(), stats2);
+    assert_eq!(*st3.linearisation(), lin2);
+    assert!(lin2.valid && lin2.point.is_some());
+    // damaged bytes are refused, never a panic
+    for cut in 0..w.0.len() {
+        let mut r = Reader::new(&w.0[..cut]);
+        let ok = State::load(&mut r, 1, 1).is_ok() && st3.load(&mut r).is_ok();
+        assert!(!ok, "truncated at {cut} accepted");
+    }
+}
+
+#[test]
 fn save_and_restore_are_bit_exact() {
     let make = || {
         let mut s = Linear::new(m1(1.0), m1(0.1), m1(10.0));

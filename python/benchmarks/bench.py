@@ -206,11 +206,15 @@ def reference_part(a, product):
         return el, s.y.T, s.nfev, s.njev, s.nlu
 
     sweep = []
-    for rtol in ([1e-3, 1e-5] if a.quick else [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 1e-7, 1e-8]):
+    # from loose to tight, until every product variant's hub error is reached
+    need = min(run["error_hub"] for run in ref["runs"].values())
+    for rtol in ([1e-3, 1e-5] if a.quick else [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7]):
         el, Y, nfev, njev, nlu = bdf(rtol)
         dh, du = errors(Y)
         sweep.append({"rtol": rtol, "time_s": el, "error_hub": dh, "error_radial": du, "nfev": nfev, "nlu": nlu})
         print(f"bench: BDF rtol {rtol:g}: {el:.2f} s, errors {dh:.2e} (hub) {du:.2e} (radial)", file=sys.stderr)
+        if dh <= need:
+            break
     out = {"machine": ref["machine"], "states": 2 * n, "sweep": sweep, "ratios": {}}
     for label, run in ref["runs"].items():
         # equal accuracy on the hub orbit, the quantity of an unbalance run
@@ -251,6 +255,11 @@ def pair(d, key="min"):
     return d[key], d["median"]
 
 
+def rtf_pair(d):
+    """(best, median) real-time factor of a figure holding every run's factor."""
+    return max(d["all"]), statistics.median(d["all"])
+
+
 def report(res, base):
     L = []
     w = L.append
@@ -261,7 +270,7 @@ def report(res, base):
         w(f"Before: {base.get('label', 'baseline')} ({base['cpu']}, {base['date']}); after: "
           f"{res.get('label', 'this tree')} ({res['date']}).\n")
     fm = res["fmpy"]
-    w("## Real-time factor through fmpy (doStep + getReal of 8 outputs), internal step 1 ms\n")
+    w("## Real-time factor through fmpy (doStep + getReal of 8 outputs), internal step 1 ms; best / median\n")
     hdr = "| machine | variant | 1 ms comm. steps | 10 ms comm. steps |"
     if base:
         hdr += " before 1 ms | before 10 ms |"
@@ -269,7 +278,7 @@ def report(res, base):
     w("|" + " --- |" * (hdr.count("|") - 1))
 
     def rtf_cell(d):
-        a, b = pair(d)
+        a, b = rtf_pair(d)
         return f"{fmt_rtf(a)} / {fmt_rtf(b)}"
 
     tr = fm["trivial"]
@@ -289,7 +298,7 @@ def report(res, base):
             w(line)
     w("")
     pr = res["product"]["presets"]
-    w("## The model alone, in-process: cost per internal step [µs] and real-time factor\n")
+    w("## The model alone, in-process: cost per internal step [µs] (min / median) and real-time factor (best / median)\n")
     hdr = "| machine | variant | comm. step | sub-steps per comm. step | per internal step [µs] | real-time factor |"
     if base:
         hdr += " before per step [µs] | before RTF | speed-up (min) |"
@@ -302,14 +311,15 @@ def report(res, base):
             for comm in ("1ms", "10ms"):
                 d = e[variant][comm]
                 ps, rt = d["per_substep_s"], d["real_time_factor"]
+                rb, rm = rtf_pair(rt)
                 line = (f"| {name} | {variant} | {comm} | {d['substeps_per_comm_step']:.0f} | "
-                        f"{ps['min'] * 1e6:.2f} / {ps['median'] * 1e6:.2f} | {fmt_rtf(rt['min'])} / {fmt_rtf(rt['median'])} |")
+                        f"{ps['min'] * 1e6:.2f} / {ps['median'] * 1e6:.2f} | {fmt_rtf(rb)} / {fmt_rtf(rm)} |")
                 if base:
                     bd = base["product"]["presets"].get(name, {}).get(variant, {}).get(comm)
                     if bd:
                         bps = bd["per_substep_s"]
                         line += (f" {bps['min'] * 1e6:.2f} / {bps['median'] * 1e6:.2f} | "
-                                 f"{fmt_rtf(bd['real_time_factor']['min'])} | {bps['min'] / ps['min']:.1f}× |")
+                                 f"{fmt_rtf(rtf_pair(bd['real_time_factor'])[0])} | {bps['min'] / ps['min']:.1f}× |")
                     else:
                         line += " — | — | — |"
                 w(line)
@@ -405,6 +415,7 @@ def main(argv=None):
     ap.add_argument("--bench-exe", default=os.path.join(ROOT, "target", "release", "examples", "bench"))
     ap.add_argument("--baseline", help="report.json of an earlier run (the 'before' column)")
     ap.add_argument("--label", default=None, help="name of this run in the report (e.g. a commit)")
+    ap.add_argument("--product-json", help="reuse the in-process figures of an earlier run of examples/bench")
     a = ap.parse_args(argv)
     if a.quick:
         a.runs = min(a.runs, 2)
@@ -413,8 +424,14 @@ def main(argv=None):
     cmd = [a.bench_exe, "--runs", str(a.runs)] + (["--quick"] if a.quick else [])
     if os.path.isdir(resources):
         cmd += ["--resources", resources]
-    print("bench: " + " ".join(cmd), file=sys.stderr)
-    product = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    if a.product_json:
+        with open(a.product_json) as f:
+            product = json.load(f)
+    else:
+        print("bench: " + " ".join(cmd), file=sys.stderr)
+        product = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+        with open(os.path.join(a.out, "product.json"), "w") as f:
+            json.dump(product, f, indent=1)
     presets = list(product["presets"])
     tmp = tempfile.mkdtemp(prefix="hg-bench-")
     try:

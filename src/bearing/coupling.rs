@@ -44,6 +44,16 @@ impl JournalForces {
         b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], self.omega)
     }
 
+    /// Pad forces of bearing `i` at the displacement of the DOFs q
+    /// ([`JournalForce::pad_forces`]).
+    pub fn pad_forces(&self, i: usize, q: &DVector<f64>, out: &mut Vec<f64>) {
+        out.clear();
+        if let Some(b) = self.bearings.get(i) {
+            let e = &b.b * q;
+            b.law.pad_forces([e[0], e[1]], self.omega, out);
+        }
+    }
+
     /// The largest ε seen since the last call, and reset.
     pub fn take_max_eps(&mut self) -> f64 {
         std::mem::take(&mut self.max_eps)

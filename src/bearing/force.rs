@@ -18,6 +18,7 @@
 
 use super::coefficients::{Coefficient, LocalModel, Variant};
 use super::map::CurveSet;
+use super::pad_forces::PadForceTable;
 use super::BearingError;
 use nalgebra::{Matrix2, Vector2};
 
@@ -46,6 +47,13 @@ pub trait JournalForce: Send + Sync {
     fn evaluate(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState;
     /// Largest eccentricity ratio with coefficient data.
     fn eps_max(&self) -> f64;
+
+    /// The film force on each pad at displacement `e` and speed ω into `out` (pad k at
+    /// θ₀ + 2πk/N; [`super::pad_forces`]), left empty by laws that resolve no pad.
+    fn pad_forces(&self, e: [f64; 2], omega: f64, out: &mut Vec<f64>) {
+        let _ = (e, omega);
+        out.clear();
+    }
 }
 
 /// The tilting-pad bearing force law of Paper A.
@@ -58,6 +66,8 @@ pub struct TiltingPadForce {
     pub clearance: f64,
     pub variant: Variant,
     pub secant_damping: bool,
+    /// The pad solver's static pad forces (`None`: the curves came without pad data).
+    pub pad_table: Option<std::sync::Arc<PadForceTable>>,
 }
 
 impl TiltingPadForce {
@@ -83,6 +93,7 @@ impl TiltingPadForce {
             clearance,
             variant,
             secant_damping: false,
+            pad_table: None,
         })
     }
 
@@ -176,6 +187,21 @@ impl JournalForce for TiltingPadForce {
 
     fn eps_max(&self) -> f64 {
         self.curves.eps_max
+    }
+
+    fn pad_forces(&self, e: [f64; 2], omega: f64, out: &mut Vec<f64>) {
+        match &self.pad_table {
+            Some(t) => {
+                let r = e[0].hypot(e[1]);
+                let alpha = if r <= 1e-12 * self.clearance {
+                    self.first_pivot
+                } else {
+                    e[1].atan2(e[0])
+                };
+                t.evaluate(r / self.clearance, alpha, omega, out);
+            }
+            None => out.clear(),
+        }
     }
 }
 

@@ -25,7 +25,7 @@ use nalgebra::Matrix2;
 use std::f64::consts::PI;
 
 /// Coefficients of one bearing on an (ε, α) grid, local frame.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CoefficientMap {
     pub eps: Vec<f64>,
     /// Load angles α_m (fixed frame) of one pitch.
@@ -39,6 +39,10 @@ pub struct CoefficientMap {
     pub c: Vec<Vec<Matrix2<f64>>>,
     /// Static film force in the local frame (F_ξ, F_η) [N].
     pub force: Vec<Vec<[f64; 2]>>,
+    /// [ε index][α index][pad k]: magnitude of pad k's static film force [N] (the load on
+    /// its pivot: the resultant of a freely tilting pad passes through the pivot), pad k at
+    /// θ₀ + 2πk/N ([`super::pad_forces`]).
+    pub pad_force: Vec<Vec<Vec<f64>>>,
 }
 
 /// Rotation T(α) of A(11).
@@ -47,7 +51,45 @@ pub fn rotation(alpha: f64) -> Matrix2<f64> {
     Matrix2::new(c, s, -s, c)
 }
 
+/// One load angle's column of a map: every ε at α, swept in ε with warm starts from a cold
+/// start, so that the column depends on (α, ε grid) alone (and columns can be computed in any
+/// order, on any thread, with the same result to the bit).
+type Column = Vec<(Matrix2<f64>, Matrix2<f64>, [f64; 2], Vec<f64>)>;
+
+fn column(
+    assembly: &mut PadAssembly,
+    eps: &[f64],
+    a: f64,
+    omega: f64,
+    reduction_ratio: f64,
+) -> Result<Column, BearingError> {
+    let cb = assembly.geometry.clearance;
+    assembly.reset_warm_start();
+    let t = rotation(a);
+    eps.iter()
+        .map(|&e| {
+            let r = e * cb;
+            let p = assembly.at(r * a.cos(), r * a.sin(), omega, reduction_ratio)?;
+            let fl = t * nalgebra::Vector2::new(p.force[0], p.force[1]);
+            let pads = p
+                .pads
+                .iter()
+                .map(|q| q.solution.q_force[0].hypot(q.solution.q_force[1]))
+                .collect();
+            Ok((t * p.k * t.transpose(), t * p.c * t.transpose(), [fl[0], fl[1]], pads))
+        })
+        .collect()
+}
+
 impl CoefficientMap {
+    /// The load angles α_m = θ₀ − π/N + 2π m/(N M), m = 0 … M − 1, of one pitch.
+    pub fn load_angles(pads: usize, first_pivot: f64, n_alpha: usize) -> Vec<f64> {
+        let n = pads as f64;
+        (0..n_alpha)
+            .map(|m| first_pivot - PI / n + 2.0 * PI * m as f64 / (n * n_alpha as f64))
+            .collect()
+    }
+
     /// Run the pad-assembly solver over `eps` × `n_alpha` load angles at speed ω, reducing
     /// at Ω = `reduction_ratio` ω. Each load angle is swept in ε with warm starts.
     pub fn generate(
@@ -57,28 +99,95 @@ impl CoefficientMap {
         omega: f64,
         reduction_ratio: f64,
     ) -> Result<Self, BearingError> {
+        Self::generate_parallel(assembly, eps, n_alpha, omega, reduction_ratio, 1, &mut |_, _| {})
+    }
+
+    /// [`CoefficientMap::generate`] on `threads` threads (the load angles split between them,
+    /// each thread with its own copy of the solver; the result is the same to the bit for any
+    /// number of threads), calling `progress(done, total)` on the calling thread as columns of
+    /// load angles complete. Every thread is joined before this returns (nothing outlives the
+    /// call, which matters for a library that is unloaded).
+    pub fn generate_parallel(
+        assembly: &mut PadAssembly,
+        eps: &[f64],
+        n_alpha: usize,
+        omega: f64,
+        reduction_ratio: f64,
+        threads: usize,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Self, BearingError> {
         let g = assembly.geometry;
-        let n = g.pads as f64;
         if n_alpha < 3 {
             return Err(BearingError::Geometry("need at least 3 load angles per pitch".into()));
         }
-        let alpha: Vec<f64> = (0..n_alpha)
-            .map(|m| g.first_pivot - PI / n + 2.0 * PI * m as f64 / (n * n_alpha as f64))
-            .collect();
+        let alpha = Self::load_angles(g.pads, g.first_pivot, n_alpha);
+        let threads = threads.clamp(1, n_alpha);
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let columns: Vec<Result<Column, BearingError>> = if threads == 1 {
+            alpha
+                .iter()
+                .enumerate()
+                .map(|(i, &a)| {
+                    let c = column(assembly, eps, a, omega, reduction_ratio);
+                    progress(i + 1, n_alpha);
+                    c
+                })
+                .collect()
+        } else {
+            // thread j takes the load angles j, j + threads, …; the calling thread is thread 0
+            let work = |j: usize, asm: &mut PadAssembly| -> Vec<(usize, Result<Column, BearingError>)> {
+                (j..n_alpha)
+                    .step_by(threads)
+                    .map(|i| {
+                        let c = column(asm, eps, alpha[i], omega, reduction_ratio);
+                        done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        (i, c)
+                    })
+                    .collect()
+            };
+            let mut out: Vec<Option<Result<Column, BearingError>>> = (0..n_alpha).map(|_| None).collect();
+            std::thread::scope(|sc| {
+                let handles: Vec<_> = (1..threads)
+                    .map(|j| {
+                        let mut asm = assembly.clone();
+                        let work = &work;
+                        sc.spawn(move || work(j, &mut asm))
+                    })
+                    .collect();
+                for i in (0..n_alpha).step_by(threads) {
+                    let c = column(assembly, eps, alpha[i], omega, reduction_ratio);
+                    let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                    out[i] = Some(c);
+                    progress(d, n_alpha);
+                }
+                for h in handles {
+                    match h.join() {
+                        Ok(v) => {
+                            for (i, c) in v {
+                                out[i] = Some(c);
+                            }
+                        }
+                        Err(_) => {
+                            // a worker panicked: report it as a solver failure of its columns
+                        }
+                    }
+                }
+            });
+            out.into_iter()
+                .map(|c| c.unwrap_or_else(|| Err(BearingError::Reynolds("a map worker thread failed".into()))))
+                .collect()
+        };
         let ne = eps.len();
         let mut k = vec![vec![Matrix2::zeros(); n_alpha]; ne];
         let mut c = k.clone();
         let mut force = vec![vec![[0.0; 2]; n_alpha]; ne];
-        for (ia, &a) in alpha.iter().enumerate() {
-            assembly.reset_warm_start();
-            let t = rotation(a);
-            for (ie, &e) in eps.iter().enumerate() {
-                let r = e * g.clearance;
-                let p = assembly.at(r * a.cos(), r * a.sin(), omega, reduction_ratio)?;
-                k[ie][ia] = t * p.k * t.transpose();
-                c[ie][ia] = t * p.c * t.transpose();
-                let fl = t * nalgebra::Vector2::new(p.force[0], p.force[1]);
-                force[ie][ia] = [fl[0], fl[1]];
+        let mut pad_force = vec![vec![Vec::new(); n_alpha]; ne];
+        for (ia, col) in columns.into_iter().enumerate() {
+            for (ie, (kk, cc, f, pf)) in col?.into_iter().enumerate() {
+                k[ie][ia] = kk;
+                c[ie][ia] = cc;
+                force[ie][ia] = f;
+                pad_force[ie][ia] = pf;
             }
         }
         Ok(CoefficientMap {
@@ -90,6 +199,7 @@ impl CoefficientMap {
             k,
             c,
             force,
+            pad_force,
         })
     }
 

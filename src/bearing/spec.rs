@@ -9,7 +9,9 @@ use super::coefficients::{LoadAngle, Variant};
 use super::force::TiltingPadForce;
 use super::geometry::{Axial, BearingGeometry, Cavitation, Mesh};
 use super::map::{CoefficientMap, CurveSet};
+use super::map_cache::{MapContext, MapSource};
 use super::pad::PadAssembly;
+use super::pad_forces::PadForceTable;
 use super::BearingError;
 use crate::params::{ParamError, ParamSpec, ParamValues};
 
@@ -344,13 +346,32 @@ impl BearingParams {
             .collect()
     }
 
-    /// Run the pad-assembly solver over the map at speed ω_ref.
+    /// Run the pad-assembly solver over the map at speed ω_ref (one thread).
     pub fn map(&self, omega_ref: f64) -> Result<CoefficientMap, BearingError> {
-        let mut a = PadAssembly::new(self.geometry, self.mesh, self.cavitation)?;
-        CoefficientMap::generate(&mut a, &self.eps_grid(), self.n_alpha, omega_ref, self.reduction_ratio)
+        self.compute_map(omega_ref, 1, &mut |_, _| {})
     }
 
-    /// The force law from a map.
+    /// Run the pad-assembly solver over the map at speed ω_ref on `threads` threads
+    /// ([`CoefficientMap::generate_parallel`]: the same map for any number of threads).
+    pub fn compute_map(
+        &self,
+        omega_ref: f64,
+        threads: usize,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<CoefficientMap, BearingError> {
+        let mut a = PadAssembly::new(self.geometry, self.mesh, self.cavitation)?;
+        CoefficientMap::generate_parallel(
+            &mut a,
+            &self.eps_grid(),
+            self.n_alpha,
+            omega_ref,
+            self.reduction_ratio,
+            threads,
+            progress,
+        )
+    }
+
+    /// The force law from a map, with the map's pad forces ([`super::pad_forces`]).
     pub fn force_from_map(&self, map: &CoefficientMap) -> Result<TiltingPadForce, BearingError> {
         let curves = if self.fitted {
             CurveSet::fitted_from_map(map)?.0
@@ -365,10 +386,11 @@ impl BearingParams {
             self.variant,
         )?;
         f.secant_damping = self.secant_damping;
+        f.pad_table = PadForceTable::from_map(map)?.map(std::sync::Arc::new);
         Ok(f)
     }
 
-    /// Map at ω_ref and force law (the map is cached by the callers that need it twice).
+    /// Map at ω_ref and force law, the map computed here (not shared).
     pub fn build_force(&self, omega_ref: f64) -> Result<(TiltingPadForce, CoefficientMap), BearingError> {
         let m = self.map(omega_ref)?;
         Ok((self.force_from_map(&m)?, m))
@@ -390,40 +412,99 @@ impl BearingParams {
     }
 
     /// The force law of this bearing: from the user curves when given, else from the pad
-    /// solver's map at ω_ref; errors name the bearing (`bearing.upper: …`).
-    pub fn force_law(&self, curves: Option<&CurveSet>, omega_ref: f64) -> Result<TiltingPadForce, ParamError> {
+    /// solver's map at ω_ref, shared in the process and read from `ctx.dir` when precomputed
+    /// there ([`super::map_cache::shared_map`]); errors name the bearing (`bearing.upper: …`).
+    pub fn force_law(
+        &self,
+        curves: Option<&CurveSet>,
+        omega_ref: f64,
+        ctx: &mut MapContext,
+    ) -> Result<TiltingPadForce, ParamError> {
+        let name = format!("bearing.{}", self.position.name());
         match curves {
             Some(c) => self.force_from_curves(c),
-            None => self.build_force(omega_ref).map(|(f, _)| f),
+            None => super::map_cache::shared_map(&self.canonical(), omega_ref, &name, ctx)
+                .and_then(|m| self.force_from_map(&m)),
         }
-        .map_err(|e| ParamError::Inconsistent(format!("bearing.{}: {e}", self.position.name())))
+        .map_err(|e| ParamError::Inconsistent(format!("{name}: {e}")))
+    }
+
+    /// The same parameters as the upper bearing's (the map does not depend on the position).
+    fn canonical(&self) -> BearingParams {
+        BearingParams {
+            position: Position::Upper,
+            ..self.clone()
+        }
     }
 }
 
 /// The upper and lower bearing of a machine from its parameter values (`bearing.upper.*`,
 /// `bearing.lower.*`) and its user coefficient tables (`[bearing.<position>.coefficients]`,
-/// `None`: the pad solver at ω_ref); two identical parameter sets without tables are computed
-/// once and shared.
+/// `None`: the pad solver at ω_ref, its map shared in the process or precomputed in
+/// `ctx.dir`); two identical parameter sets without tables share one force law.
 pub fn bearing_pair(
     values: &ParamValues,
     curves: &[Option<CurveSet>; 2],
     omega_ref: f64,
+    ctx: &mut MapContext,
 ) -> Result<[std::sync::Arc<dyn super::JournalForce>; 2], ParamError> {
     use std::sync::Arc;
     let bu = BearingParams::from_values(Position::Upper, values)?;
     let bl = BearingParams::from_values(Position::Lower, values)?;
     let [cu, cl] = curves;
-    let fu: Arc<dyn super::JournalForce> = Arc::new(bu.force_law(cu.as_ref(), omega_ref)?);
-    let same = cl.is_none()
-        && cu.is_none()
-        && BearingParams {
-            position: Position::Upper,
-            ..bl.clone()
-        } == bu;
+    let fu: Arc<dyn super::JournalForce> = Arc::new(bu.force_law(cu.as_ref(), omega_ref, ctx)?);
+    let same = cl.is_none() && cu.is_none() && bl.canonical() == bu;
     let fl: Arc<dyn super::JournalForce> = if same {
         fu.clone()
     } else {
-        Arc::new(bl.force_law(cl.as_ref(), omega_ref)?)
+        Arc::new(bl.force_law(cl.as_ref(), omega_ref, ctx)?)
     };
     Ok([fu, fl])
+}
+
+impl MapSource for BearingParams {
+    fn write_key(&self, w: &mut crate::bytes::Writer) {
+        let g = &self.geometry;
+        for x in [
+            g.diameter,
+            g.length,
+            g.pad_arc,
+            g.pivot_offset,
+            g.preload,
+            g.clearance,
+            g.viscosity,
+            g.first_pivot,
+        ] {
+            w.f64(x);
+        }
+        w.u64(g.pads as u64);
+        w.u64(self.mesh.n_theta as u64);
+        w.u64(self.mesh.n_z as u64);
+        w.u64(self.mesh.axial as u64);
+        w.u64(self.cavitation as u64);
+        w.f64s(&self.eps_grid());
+        w.u64(self.n_alpha as u64);
+        w.f64(self.reduction_ratio);
+    }
+
+    fn map_eps(&self) -> Vec<f64> {
+        self.eps_grid()
+    }
+
+    fn map_n_alpha(&self) -> usize {
+        self.n_alpha
+    }
+
+    fn map_pads(&self) -> usize {
+        self.geometry.pads
+    }
+
+    fn solve_map(
+        &self,
+        omega_ref: f64,
+        threads: usize,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<CoefficientMap, BearingError> {
+        self.compute_map(omega_ref, threads, progress)
+    }
 }

@@ -132,11 +132,14 @@ impl Registry {
 /// shared library is unloaded (`dlclose`) or the process exits, so that loading and
 /// unloading the FMU binary repeatedly does not accumulate memory in the host.
 ///
+/// `free_at_unload!(REGISTRY; f, g)` also calls the functions `f`, `g` (other process-wide
+/// caches of the models, e.g. their precomputed data).
+///
 /// On targets without `.fini_array` (Windows, macOS) the cache is simply kept until the
 /// process ends.
 #[macro_export]
 macro_rules! free_at_unload {
-    ($registry:path) => {
+    ($registry:path $(; $($also:path),+)?) => {
         #[cfg(any(target_os = "linux", target_os = "android", target_os = "freebsd"))]
         #[used]
         #[link_section = ".fini_array"]
@@ -144,7 +147,10 @@ macro_rules! free_at_unload {
             extern "C" fn free_at_unload() {
                 // No panic may leave an `extern "C"` function; clearing cannot panic, but
                 // a destructor that did would only leave the memory to the teardown.
-                let _ = ::std::panic::catch_unwind(|| $registry.clear());
+                let _ = ::std::panic::catch_unwind(|| {
+                    $registry.clear();
+                    $($($also();)+)?
+                });
             }
             free_at_unload
         };

@@ -6,6 +6,7 @@
 //! output during initialization mode).
 
 use super::variables::{self, Role};
+use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::fmi::description::{BaseType, ModelDescription, Start, VarDef};
 use crate::fmi::model::{FmuModel, InstantiateArgs, LogLevel, LogSink, ModelError, ModelFactory, NoLog, Value};
@@ -114,10 +115,23 @@ impl GeneratorModel {
         inp
     }
 
+    /// Build the simulation from the current values: tilting-pad maps shared in the process,
+    /// read from `resources/bearing-maps` where precomputed (the shipped presets), else
+    /// computed with progress messages on `log`.
+    fn build(&self, log: &mut dyn LogSink) -> Result<Box<dyn MachineSim>, ModelError> {
+        let pv = self.param_values();
+        let dir = self.resources.as_ref().map(|r| r.join("bearing-maps"));
+        let mut sink = |m: &str| log.log(LogLevel::Info, "logEvents", m);
+        let mut ctx = MapContext {
+            dir: dir.as_deref(),
+            log: &mut sink,
+        };
+        sim::build_in(&self.machine, &pv, &mut ctx).map_err(sim_err)
+    }
+
     /// Build and initialise the simulation from the current values.
     fn build_sim(&mut self, log: &mut dyn LogSink) -> Result<(), ModelError> {
-        let pv = self.param_values();
-        let mut s = sim::build(&self.machine, &pv).map_err(sim_err)?;
+        let mut s = self.build(log)?;
         for n in s.initialize(self.start_time, &self.inputs()).map_err(sim_err)? {
             log.log(
                 if n.warning { LogLevel::Warning } else { LogLevel::Info },
@@ -340,7 +354,7 @@ impl FmuModel for GeneratorModel {
         let version = r.u64().map_err(bad)?;
         if version != STATE_VERSION {
             return Err(ModelError::err(format!(
-                "serialized model state version {version}, expected {STATE_VERSION}"
+                "serialized model state version {version}, expected {STATE_VERSION}: a state saved by another version of this FMU cannot be restored"
             )));
         }
         let phase = match r.u64().map_err(bad)? {
@@ -389,7 +403,7 @@ impl FmuModel for GeneratorModel {
         let has_sim = r.bool().map_err(bad)?;
         next.sim = None;
         if has_sim {
-            let mut s = sim::build(&next.machine, &next.param_values()).map_err(sim_err)?;
+            let mut s = next.build(&mut NoLog)?;
             s.load(&mut r).map_err(sim_err)?;
             next.outputs = s.outputs();
             next.sim = Some(s);
@@ -403,7 +417,9 @@ impl FmuModel for GeneratorModel {
 /// 2: the machines carry the speed state (inputs T_hyd and breaker, rotor slot, energy ledger).
 /// 3: one stepper: each machine saves its stepper state (time, rotor angle, second- and
 /// first-order states, the refactorisation policy's state and work counters) before its inputs.
-const STATE_VERSION: u64 = 3;
+/// 4: the policy's state holds the point of the kept tangent (modified Newton across
+/// communication steps) and the convergence-rate flag.
+const STATE_VERSION: u64 = 4;
 
 /// Factory registered with the FMI layer.
 pub struct GeneratorFactory;

@@ -1,7 +1,9 @@
 //! Per-pole and per-pad outputs (FMI 3.0 arrays), declared once with unit, meaning and the
 //! parameter that gives their length. A machine simulation fills them through
 //! [`MachineSim::array_output`](super::MachineSim::array_output); a model that does not
-//! compute one leaves it empty and the FMU reports zeros of the declared length.
+//! compute one leaves it empty and the FMU reports zeros of the declared length. The per-pad
+//! forces of the tilting-pad bearings are the quasi-static law of [`crate::bearing::pad_forces`],
+//! evaluated by each machine on tilting pads at its journals' displacement.
 
 use super::Inputs;
 use crate::mechanics::electromech::wrap_lead;
@@ -72,14 +74,14 @@ pub const ARRAY_OUTPUTS: &[ArrayOutput] = &[
         name: "bearing.upper.pad_force",
         unit: "N",
         dimension: "bearing.upper.pads",
-        description: "Film force on each pad of the upper tilting-pad bearing (not computed yet: 0).",
+        description: "Film force on each pad of the upper tilting-pad bearing (pad k at first_pivot + 2 pi k/pads): the magnitude of the pad solver's static pad force, the load on its pivot, interpolated from the coefficient map at the journal's eccentricity and load angle (quasi-static: no squeeze film, pads at their tilt equilibrium); 0 with linear bearings or user coefficient tables.",
     },
     ArrayOutput {
         id: ArrayId::LowerPadForce,
         name: "bearing.lower.pad_force",
         unit: "N",
         dimension: "bearing.lower.pads",
-        description: "Film force on each pad of the lower tilting-pad bearing (not computed yet: 0).",
+        description: "Film force on each pad of the lower tilting-pad bearing (pad k at first_pivot + 2 pi k/pads): the magnitude of the pad solver's static pad force, the load on its pivot, interpolated from the coefficient map at the journal's eccentricity and load angle (quasi-static: no squeeze film, pads at their tilt equilibrium); 0 with linear bearings or user coefficient tables.",
     },
 ];
 
@@ -121,6 +123,15 @@ pub fn rim_array(
             out.extend(speed.tangential_forces(u, v, &d));
         }
         ArrayId::UpperPadForce | ArrayId::LowerPadForce => {}
+    }
+}
+
+/// Which bearing a per-pad array belongs to (0 upper, 1 lower), `None` for the other arrays.
+pub fn pad_bearing(which: ArrayId) -> Option<usize> {
+    match which {
+        ArrayId::UpperPadForce => Some(0),
+        ArrayId::LowerPadForce => Some(1),
+        _ => None,
     }
 }
 

@@ -25,6 +25,7 @@ pub mod rim_nonlinear;
 pub use arrays::{ArrayId, ArrayOutput, ARRAY_OUTPUTS};
 pub use outputs::{Outputs, OUTPUTS};
 
+use crate::bearing::map_cache::MapContext;
 use crate::bytes::{BytesError, Reader, Writer};
 use crate::machine::{Machine, ModelKind};
 use crate::params::{ParamError, ParamSpec, ParamValues};
@@ -221,13 +222,23 @@ pub fn common_specs() -> &'static [ParamSpec] {
 }
 
 /// Build the simulation of `machine` with the effective parameter `values` (machine values
-/// overridden by the user's).
+/// overridden by the user's); tilting-pad maps are shared in the process, else computed.
 pub fn build(machine: &Machine, values: &ParamValues) -> Result<Box<dyn MachineSim>, SimError> {
+    build_in(machine, values, &mut MapContext::none())
+}
+
+/// [`build`] with the tilting-pad coefficient maps read from `ctx.dir` when precomputed there
+/// (the FMU's `resources/bearing-maps`), their provenance and progress sent to `ctx.log`.
+pub fn build_in(
+    machine: &Machine,
+    values: &ParamValues,
+    ctx: &mut MapContext,
+) -> Result<Box<dyn MachineSim>, SimError> {
     let settings = SolverSettings::from_values(values)?;
     machine.validate(values)?;
     match machine.model {
         ModelKind::Rigid4Dof if values.get_int(&crate::mechanics::rigid4dof::spec::BEARING_MODEL)? == 1 => {
-            let sim = rigid_tp::RigidTiltingPadSim::from_values(values, machine, settings)?;
+            let sim = rigid_tp::RigidTiltingPadSim::from_values_in(values, machine, settings, ctx)?;
             let mag =
                 crate::mechanics::rigid4dof::magnetic::RigidMagnetics::from_values(values, &sim.p, &machine.shapes)?;
             Ok(Box::new(sim.with_magnetics(mag)))
@@ -237,7 +248,7 @@ pub fn build(machine: &Machine, values: &ParamValues) -> Result<Box<dyn MachineS
             let mag = crate::mechanics::rigid4dof::magnetic::RigidMagnetics::from_values(values, &p, &machine.shapes)?;
             Ok(Box::new(rigid::RigidSim::new(p, settings).with_magnetics(mag)))
         }
-        ModelKind::TiltingPadRig => Ok(Box::new(rig::RigSim::from_values(values, machine, settings)?)),
-        ModelKind::FlexibleRim => Ok(Box::new(rim::build_rim(machine, values, settings)?)),
+        ModelKind::TiltingPadRig => Ok(Box::new(rig::RigSim::from_values_in(values, machine, settings, ctx)?)),
+        ModelKind::FlexibleRim => Ok(Box::new(rim::build_rim_in(machine, values, settings, ctx)?)),
     }
 }

@@ -1,10 +1,16 @@
 //! Time-domain simulation of the Paper A rig (`ModelKind::TiltingPadRig`): rigid rotor,
 //! two tilting-pad bearings on brackets (`mechanics::tilting_pad_rig`), the bearing force law
 //! of Paper A (`bearing::force`) evaluated at every Newton iteration of every sub-step of the
-//! one stepper ([`crate::solver::stepper`]), its exact tangent in the dense 8 × 8 Newton
-//! tangent (fresh at every sub-step); sub-steps no longer than `solver.max_step` and
+//! one stepper ([`crate::solver::stepper`]), its exact tangent in the 8 × 8 Newton tangent
+//! (modified Newton across steps, [`Refactorisation::across_steps`]: refreshed when the
+//! iteration slows down); sub-steps no longer than `solver.max_step` and
 //! 1/`rig.steps_per_revolution` of a revolution. A sub-step whose journal left a bearing's
 //! coefficient map is discarded.
+//!
+//! Kernel: the equations in fixed-size 8-vectors and 8 × 8 matrices (no heap allocation in
+//! a step): M is diagonal, C = ΩG has two entries, K the brackets' diagonal; the two journal
+//! maps e = B q are 2 × 8. A factorisation and the residual at its point share one
+//! evaluation of each bearing's law (force and tangent).
 //!
 //! Speed: the rig turns at the parameter `rig.speed` [rad/s]; the FMU input `f_grid` is not
 //! used (a test rig has no grid), nor `excitation` (no magnetic field), nor `T_hyd` and
@@ -22,14 +28,20 @@
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
+use crate::bearing::force::BearingState;
 use crate::bearing::force::JournalForce;
+use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::machine::Machine;
 use crate::mechanics::tilting_pad_rig::{RigParams, NDOF};
-use crate::solver::genalpha::{Kinematics, StateForce};
+use crate::solver::genalpha::Kinematics;
+use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, Dyn, LU};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, LU, U8};
 use std::sync::Arc;
+
+type V8 = SVector<f64, NDOF>;
+type M8 = SMatrix<f64, NDOF, NDOF>;
 
 /// Revolutions run before t0 when `init.steady_state` is set.
 pub const PREROLL_REVOLUTIONS: f64 = 40.0;
@@ -40,11 +52,15 @@ pub struct RigSim {
     settings: SolverSettings,
     /// Time, rotor angle Θ = Ω t, the 8 DOFs.
     int: Integration,
-    m: DMatrix<f64>,
-    c: DMatrix<f64>,
-    k: DMatrix<f64>,
+    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journal maps B.
+    m: V8,
+    jp_omega: f64,
+    k_bracket: f64,
+    b: [SMatrix<f64, 2, NDOF>; 2],
     pub forces: JournalForces,
-    lu: Option<LU<f64, Dyn, Dyn>>,
+    lu: Option<LU<f64, U8, U8>>,
+    /// Largest ε seen by the kernel since the last admissibility check.
+    max_eps: f64,
 }
 
 impl RigSim {
@@ -65,14 +81,17 @@ impl RigSim {
             ],
             p.speed,
         );
+        let mm = p.mass_matrix();
         RigSim {
-            m: p.mass_matrix(),
-            c: p.gyroscopic() * p.speed,
-            k: p.bracket_stiffness(),
-            int: Integration::new(&settings, Default::default(), State::zeros(NDOF, 0)),
+            m: V8::from_fn(|i, _| mm[(i, i)]),
+            jp_omega: p.j_p * p.speed,
+            k_bracket: p.bracket_k,
+            b: [bu, bl],
+            int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(NDOF, 0)),
             settings,
             forces,
             lu: None,
+            max_eps: 0.0,
             p,
         }
     }
@@ -80,9 +99,19 @@ impl RigSim {
     /// Build from parameter values: runs the pad solver for both bearings (or takes the
     /// machine file's coefficient tables).
     pub fn from_values(values: &ParamValues, machine: &Machine, settings: SolverSettings) -> Result<Self, SimError> {
+        Self::from_values_in(values, machine, settings, &mut MapContext::none())
+    }
+
+    /// [`RigSim::from_values`] with the maps shared in the process or read from `ctx.dir`.
+    pub fn from_values_in(
+        values: &ParamValues,
+        machine: &Machine,
+        settings: SolverSettings,
+        ctx: &mut MapContext,
+    ) -> Result<Self, SimError> {
         let p = RigParams::from_values(values)?;
         let omega_ref = if p.speed > 0.0 { p.speed } else { 100.0 };
-        let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref)?;
+        let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref, ctx)?;
         Ok(RigSim::new(p, settings, fu, fl))
     }
 
@@ -101,37 +130,120 @@ impl RigSim {
     }
 }
 
+impl RigSim {
+    /// Both bearings' law at (q, v): force, tangent, ε (the largest ε is kept for the range
+    /// check).
+    fn bearings(&mut self, q: &V8, v: &V8) -> [BearingState; 2] {
+        let st = |i: usize| {
+            let (e, ed) = (self.b[i] * q, self.b[i] * v);
+            self.forces.bearings[i]
+                .law
+                .evaluate([e[0], e[1]], [ed[0], ed[1]], self.p.speed)
+        };
+        let s = [st(0), st(1)];
+        self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
+        s
+    }
+
+    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' states given.
+    fn residual_with(&self, at: &Point, st: &[BearingState; 2], out: &mut DVector<f64>) {
+        let (q, v, a) = (&at.q, &at.v, &at.a);
+        let fu = self.p.unbalance_mass * self.p.unbalance_radius * self.p.speed * self.p.speed;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        let mut r = V8::from_fn(|i, _| self.m[i] * a[i]);
+        r[2] += self.jp_omega * v[3];
+        r[3] -= self.jp_omega * v[2];
+        for i in 4..NDOF {
+            r[i] += self.k_bracket * q[i];
+        }
+        r[0] -= fu * cs;
+        r[1] -= fu * sn;
+        for (b, s) in self.b.iter().zip(st) {
+            r -= b.transpose() * Vector2::new(s.force[0], s.force[1]);
+        }
+        out.as_mut_slice().copy_from_slice(r.as_slice());
+    }
+
+    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised.
+    fn factorise_with(&mut self, c: &Coefficients, st: &[BearingState; 2]) -> Result<(), String> {
+        let mut j = M8::from_diagonal(&(self.m * c.a));
+        j[(2, 3)] += c.v * self.jp_omega;
+        j[(3, 2)] -= c.v * self.jp_omega;
+        for i in 4..NDOF {
+            j[(i, i)] += c.q * self.k_bracket;
+        }
+        for (b, s) in self.b.iter().zip(st) {
+            j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
+        }
+        let lu = j.lu();
+        if !lu.is_invertible() {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        self.lu = Some(lu);
+        Ok(())
+    }
+}
+
 impl Dynamics for RigSim {
     fn reference_speed(&self) -> f64 {
         self.p.speed
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v).
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        let mut f = self.p.unbalance(at.theta);
-        self.forces.force(at.t, &at.q, &at.v, &mut f);
-        Ok(&self.m * &at.a + &self.c * &at.v + &self.k * &at.q - f)
+        let mut out = DVector::zeros(NDOF);
+        self.residual_into(at, &mut out)?;
+        Ok(out)
+    }
+
+    fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v);
+        self.residual_with(at, &st, out);
+        Ok(())
     }
 
     fn factorise(&mut self, at: &Point, c: &Coefficients) -> Result<(), String> {
-        let mut j = &self.m * c.a + &self.c * c.v + &self.k * c.q;
-        if let Some((dq, dv)) = self.forces.tangent(at.t, &at.q, &at.v) {
-            j -= dq * c.q + dv * c.v;
-        }
-        self.lu = Some(j.lu());
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v);
+        self.factorise_with(c, &st)
+    }
+
+    fn factorise_residual(&mut self, at: &Point, c: &Coefficients, out: &mut DVector<f64>) -> Result<(), String> {
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v);
+        self.factorise_with(c, &st)?;
+        self.residual_with(at, &st, out);
         Ok(())
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
-        self.lu
-            .as_ref()
-            .and_then(|lu| lu.solve(r))
-            .ok_or_else(|| "integration failed: effective matrix is singular".into())
+        let mut x = r.clone();
+        self.solve_in_place(&mut x)?;
+        Ok(x)
+    }
+
+    fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
+        let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
+        let mut x = V8::from_column_slice(r.as_slice());
+        if !lu.solve_mut(&mut x) {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        r.as_mut_slice().copy_from_slice(x.as_slice());
+        Ok(())
     }
 
     /// The journal inside every bearing's coefficient map at every evaluation of the sub-step.
     fn admissible(&mut self, _s: &State) -> Result<(), String> {
-        let eps = self.forces.take_max_eps();
+        let eps = std::mem::take(&mut self.max_eps).max(self.forces.take_max_eps());
         let lim = self.forces.eps_limit();
         if eps > lim {
             return Err(format!(
@@ -228,10 +340,20 @@ impl MachineSim for RigSim {
         let mut int = self.int.clone();
         int.load(r, NDOF, 0)?;
         self.int = int;
+        self.lu = None;
         Ok(())
     }
 
     fn clone_box(&self) -> Box<dyn MachineSim> {
         Box::new(self.clone())
+    }
+
+    /// The bearings' pad forces at the journal displacements (no poles: the pole arrays stay
+    /// empty).
+    fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
+        out.clear();
+        if let Some(i) = super::arrays::pad_bearing(which) {
+            self.forces.pad_forces(i, &self.state().q, out);
+        }
     }
 }

@@ -50,10 +50,12 @@ use crate::mechanics::rigid4dof::{Rigid4DofMatrices, Rigid4DofParams, SLOT};
 use crate::solver::genalpha::Kinematics;
 use crate::solver::harmonic;
 use crate::solver::stepper::{Coefficients, Point, Refactorisation};
-use nalgebra::{DMatrix, DVector, Dyn, Matrix4, Vector4, LU};
+use nalgebra::{DMatrix, DVector, Matrix4, SMatrix, SVector, Vector4, LU, U5};
 use num_complex::Complex64;
 
 const N: usize = 5;
+type V5 = SVector<f64, N>;
+type M5 = SMatrix<f64, N, N>;
 
 #[derive(Clone)]
 pub struct RigidSim {
@@ -73,7 +75,7 @@ pub struct RigidSim {
     /// Magnetic loads beyond the matrix term −e²K_m q: shapes, and the Maxwell nonlinearity.
     mag: RigidMagnetics,
     /// The factorised tangent of the stepper.
-    lu: Option<LU<f64, Dyn, Dyn>>,
+    lu: Option<LU<f64, U5, U5>>,
 }
 
 fn dm(m: &Matrix4<f64>) -> DMatrix<f64> {
@@ -93,7 +95,7 @@ impl RigidSim {
             c_bearing: p.damping(),
             k_mag: p.magnetic_stiffness(),
             mag: RigidMagnetics::linear_of(&p),
-            int: Integration::new(&settings, Refactorisation::default(), State::zeros(N, 0)),
+            int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(N, 0)),
             settings,
             inputs: Inputs::default(),
             lu: None,
@@ -202,17 +204,19 @@ impl RigidSim {
         (kinetic, potential)
     }
 
-    /// Residual of the 5 equations at (q, v, a), hub angle Θ; the gap closing in the Maxwell
-    /// law is the reason of an error.
+    /// Residual of the 5 equations at (q, v, a), hub angle Θ, field speed ω_s; the gap
+    /// closing in the Maxwell law is the reason of an error.
+    #[allow(clippy::too_many_arguments)]
     fn residual_at(
         &self,
         q: &DVector<f64>,
         v: &DVector<f64>,
         a: &DVector<f64>,
         theta: f64,
+        omega_s: f64,
         inputs: &Inputs,
-    ) -> Result<DVector<f64>, String> {
-        let omega = self.p.speed(inputs.f_grid) + v[SLOT];
+    ) -> Result<V5, String> {
+        let omega = omega_s + v[SLOT];
         let e2 = inputs.excitation * inputs.excitation;
         let (q4, v4_, a4) = (v4(q), v4(v), v4(a));
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
@@ -227,18 +231,18 @@ impl RigidSim {
         r4[1] -= mr * (omega * omega * sn - a[SLOT] * cs);
         let rotor = self.p.polar_inertia() * a[SLOT] + mr * (-sn * a[0] + cs * a[1]) - inputs.t_hyd
             + self.electrical_torque(q, v, inputs);
-        Ok(DVector::from_fn(N, |i, _| if i < 4 { r4[i] } else { rotor }))
+        Ok(V5::new(r4[0], r4[1], r4[2], r4[3], rotor))
     }
 
-    /// Tangent (M, C, K) of the residual (dense 5 × 5).
-    fn tangent(&self, q: &DVector<f64>, v: &DVector<f64>, theta: f64, inputs: &Inputs) -> [DMatrix<f64>; 3] {
-        let omega = self.p.speed(inputs.f_grid) + v[SLOT];
+    /// Tangent (M, C, K) of the residual (5 × 5) at field speed ω_s.
+    fn tangent(&self, q: &DVector<f64>, v: &DVector<f64>, theta: f64, omega_s: f64, inputs: &Inputs) -> [M5; 3] {
+        let omega = omega_s + v[SLOT];
         let e2 = inputs.excitation * inputs.excitation;
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (theta + self.p.unbalance_angle).sin_cos();
-        let mut m = DMatrix::zeros(N, N);
-        let mut c = DMatrix::zeros(N, N);
-        let mut k = DMatrix::zeros(N, N);
+        let mut m = M5::zeros();
+        let mut c = M5::zeros();
+        let mut k = M5::zeros();
         let c4 = self.c_bearing + self.gyro * omega;
         let k4 = self.k_struct - self.k_mag * e2;
         for i in 0..4 {
@@ -308,20 +312,50 @@ impl Dynamics for RigidSim {
     }
 
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        self.residual_at(&at.q, &at.v, &at.a, at.theta, &self.inputs)
+        let r = self.residual_at(&at.q, &at.v, &at.a, at.theta, at.omega_ref, &self.inputs)?;
+        Ok(DVector::from_column_slice(r.as_slice()))
     }
 
+    fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
+        let r = self.residual_at(&at.q, &at.v, &at.a, at.theta, at.omega_ref, &self.inputs)?;
+        out.as_mut_slice().copy_from_slice(r.as_slice());
+        Ok(())
+    }
+
+    /// The tangent at the point, of its field speed (a function of the point and the
+    /// excitation and breaker, whose changes forget it).
     fn factorise(&mut self, at: &Point, c: &Coefficients) -> Result<(), String> {
-        let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, &self.inputs);
-        self.lu = Some((m * c.a + cc * c.v + k * c.q).lu());
+        let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, at.omega_ref, &self.inputs);
+        let lu = (m * c.a + cc * c.v + k * c.q).lu();
+        if !lu.is_invertible() {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        self.lu = Some(lu);
         Ok(())
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
-        self.lu
-            .as_ref()
-            .and_then(|lu| lu.solve(r))
-            .ok_or_else(|| "integration failed: effective matrix is singular".into())
+        let mut x = r.clone();
+        self.solve_in_place(&mut x)?;
+        Ok(x)
+    }
+
+    fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
+        let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
+        let mut x = V5::from_column_slice(r.as_slice());
+        if !lu.solve_mut(&mut x) {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        r.as_mut_slice().copy_from_slice(x.as_slice());
+        Ok(())
+    }
+
+    /// The speed Ω against the larger of |Ω| and the field speed (the gyroscopic and
+    /// unbalance terms of the tangent follow it).
+    fn drift(&self, _q: &DVector<f64>, v: &DVector<f64>) -> Option<(f64, f64)> {
+        let ws = self.p.speed(self.inputs.f_grid);
+        let omega = ws + v[SLOT];
+        Some((omega, omega.abs().max(ws)))
     }
 
     fn admissible(&mut self, s: &State) -> Result<(), String> {
@@ -428,6 +462,10 @@ impl MachineSim for RigidSim {
             self.int.state.x.v[SLOT] += self.p.speed(self.inputs.f_grid) - self.p.speed(inputs.f_grid);
         }
         let excitation_changed = inputs.excitation != self.inputs.excitation;
+        if excitation_changed || inputs.breaker != self.inputs.breaker {
+            // the tangent's magnetic and torque-law terms change
+            self.int.stepper.invalidate();
+        }
         self.inputs = *inputs;
         if excitation_changed {
             // the matrices change: restart the acceleration consistently
@@ -506,6 +544,7 @@ impl MachineSim for RigidSim {
         let inputs = Inputs::load(r)?;
         self.int = int;
         self.inputs = inputs;
+        self.lu = None;
         Ok(())
     }
 

@@ -16,15 +16,21 @@
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
+use crate::bearing::force::BearingState;
 use crate::bearing::force::JournalForce;
+use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::Rigid4DofParams;
 use crate::mechanics::rigid4dof_journals::NDOF;
-use crate::solver::genalpha::{Kinematics, StateForce};
+use crate::solver::genalpha::Kinematics;
+use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, Dyn, Vector4, LU};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4, LU, U8};
 use std::sync::Arc;
+
+type V8 = SVector<f64, NDOF>;
+type M8 = SMatrix<f64, NDOF, NDOF>;
 
 /// Sub-steps per revolution at least.
 const STEPS_PER_REVOLUTION: f64 = 480.0;
@@ -42,7 +48,14 @@ pub struct RigidTiltingPadSim {
     mag: RigidMagnetics,
     /// M, C, K at the current inputs, and the factorised tangent of the stepper.
     mats: (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
-    lu: Option<LU<f64, Dyn, Dyn>>,
+    /// M, G (per unit speed), K at the current excitation, and the journal maps B, fixed size.
+    m8: M8,
+    g8: M8,
+    k8: M8,
+    b8: [SMatrix<f64, 2, NDOF>; 2],
+    lu: Option<LU<f64, U8, U8>>,
+    /// Largest ε seen by the kernel since the last admissibility check.
+    max_eps: f64,
 }
 
 impl RigidTiltingPadSim {
@@ -54,6 +67,11 @@ impl RigidTiltingPadSim {
         lower: Arc<dyn JournalForce>,
     ) -> Self {
         let [ba, bb] = p.journal_maps();
+        let b8 = [
+            SMatrix::<f64, 2, NDOF>::from_fn(|i, j| ba[(i, j)]),
+            SMatrix::<f64, 2, NDOF>::from_fn(|i, j| bb[(i, j)]),
+        ];
+        let g = p.journal_gyroscopic();
         let mut sim = RigidTiltingPadSim {
             forces: JournalForces::new(
                 vec![
@@ -62,27 +80,22 @@ impl RigidTiltingPadSim {
                 ],
                 0.0,
             ),
-            int: Integration::new(&settings, Default::default(), State::zeros(NDOF, 0)),
+            int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(NDOF, 0)),
             settings,
             journal_mass,
             inputs: Inputs::default(),
             mag: RigidMagnetics::linear_of(&p),
             mats: (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0), DMatrix::zeros(0, 0)),
+            m8: M8::zeros(),
+            g8: M8::from_fn(|i, j| g[(i, j)]),
+            k8: M8::zeros(),
+            b8,
             lu: None,
+            max_eps: 0.0,
             p,
         };
         sim.set_inputs(&Inputs::default());
         sim
-    }
-
-    /// Magnetic load beyond −e²K_m q on the rotor DOFs at (q, Θ) (shapes, Maxwell law).
-    fn magnetic_residual(&self, q: &DVector<f64>, theta: f64) -> Result<DVector<f64>, String> {
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
-        let f = self
-            .mag
-            .residual_force(&q4, theta, self.inputs.excitation)
-            .map_err(|e| format!("rotor-stator contact: {e}"))?;
-        Ok(DVector::from_fn(NDOF, |i, _| if i < 4 { f[i] } else { 0.0 }))
     }
 
     /// Take the inputs: the matrices at their speed and excitation.
@@ -95,6 +108,62 @@ impl RigidTiltingPadSim {
             self.p.journal_gyroscopic() * omega,
             self.p.journal_stiffness(inputs.excitation),
         );
+        let (m, _, k) = &self.mats;
+        self.m8 = M8::from_fn(|i, j| m[(i, j)]);
+        self.k8 = M8::from_fn(|i, j| k[(i, j)]);
+    }
+
+    /// Both bearings' law at (q, v) and speed ω (the largest ε is kept for the range check).
+    fn bearings(&mut self, q: &V8, v: &V8, omega: f64) -> [BearingState; 2] {
+        let st = |i: usize| {
+            let (e, ed) = (self.b8[i] * q, self.b8[i] * v);
+            self.forces.bearings[i]
+                .law
+                .evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let s = [st(0), st(1)];
+        self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
+        s
+    }
+
+    /// M a + ω_ref G v + K q − F_unbalance(Θ) − Σ Bᵀ F − (Q_mag − e²K_m q), the bearings'
+    /// states given.
+    fn residual_with(&self, at: &Point, st: &[BearingState; 2], out: &mut DVector<f64>) -> Result<(), String> {
+        let (q, v, a) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+            V8::from_column_slice(at.a.as_slice()),
+        );
+        let omega = at.omega_ref;
+        let mut r = self.m8 * a + self.g8 * v * omega + self.k8 * q;
+        let fu = self.p.unbalance_force(at.theta, omega);
+        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
+        let fm = self
+            .mag
+            .residual_force(&q4, at.theta, self.inputs.excitation)
+            .map_err(|e| format!("rotor-stator contact: {e}"))?;
+        for i in 0..4 {
+            r[i] -= fu[i] + fm[i];
+        }
+        for (b, s) in self.b8.iter().zip(st) {
+            r -= b.transpose() * Vector2::new(s.force[0], s.force[1]);
+        }
+        out.as_mut_slice().copy_from_slice(r.as_slice());
+        Ok(())
+    }
+
+    /// c_a M + c_v ω_ref G + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised.
+    fn factorise_with(&mut self, at: &Point, c: &Coefficients, st: &[BearingState; 2]) -> Result<(), String> {
+        let mut j = self.m8 * c.a + self.g8 * (c.v * at.omega_ref) + self.k8 * c.q;
+        for (b, s) in self.b8.iter().zip(st) {
+            j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
+        }
+        let lu = j.lu();
+        if !lu.is_invertible() {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        self.lu = Some(lu);
+        Ok(())
     }
 
     /// Use these magnetic loads (model, shapes) instead of the linear law without shapes.
@@ -108,10 +177,21 @@ impl RigidTiltingPadSim {
         machine: &crate::machine::Machine,
         settings: SolverSettings,
     ) -> Result<Self, SimError> {
+        Self::from_values_in(values, machine, settings, &mut MapContext::none())
+    }
+
+    /// [`RigidTiltingPadSim::from_values`] with the maps shared in the process or read from
+    /// `ctx.dir`.
+    pub fn from_values_in(
+        values: &ParamValues,
+        machine: &crate::machine::Machine,
+        settings: SolverSettings,
+        ctx: &mut MapContext,
+    ) -> Result<Self, SimError> {
         let p = Rigid4DofParams::from_values(values)?;
         let jm = values.get(&crate::mechanics::rigid4dof::spec::JOURNAL_MASS)?;
         let omega_ref = p.speed(Inputs::default().f_grid);
-        let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref)?;
+        let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref, ctx)?;
         Ok(Self::new(p, settings, jm, fu, fl))
     }
 
@@ -186,11 +266,6 @@ impl RigidTiltingPadSim {
         &self.int.state.x
     }
 
-    fn unbalance(&self, theta: f64, omega: f64) -> DVector<f64> {
-        let f = self.p.unbalance_force(theta, omega);
-        DVector::from_fn(NDOF, |i, _| if i < 4 { f[i] } else { 0.0 })
-    }
-
     fn set_acceleration(&mut self) -> Result<(), SimError> {
         let t = self.int.state.t;
         self.make_consistent()
@@ -203,36 +278,69 @@ impl Dynamics for RigidTiltingPadSim {
         self.p.speed(self.inputs.f_grid)
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v) − (Q_mag − e²K_m q).
+    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v) − (Q_mag − e²K_m q), at the
+    /// point's speed.
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        let mut f = self.unbalance(at.theta, self.forces.omega);
-        self.forces.force(at.t, &at.q, &at.v, &mut f);
-        f += self.magnetic_residual(&at.q, at.theta)?;
-        let (m, c, k) = &self.mats;
-        Ok(m * &at.a + c * &at.v + k * &at.q - f)
+        let mut out = DVector::zeros(NDOF);
+        self.residual_into(at, &mut out)?;
+        Ok(out)
+    }
+
+    fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v, at.omega_ref);
+        self.residual_with(at, &st, out)
     }
 
     fn factorise(&mut self, at: &Point, co: &Coefficients) -> Result<(), String> {
-        let (m, c, k) = &self.mats;
-        let mut j = m * co.a + c * co.v + k * co.q;
-        if let Some((dq, dv)) = self.forces.tangent(at.t, &at.q, &at.v) {
-            j -= dq * co.q + dv * co.v;
-        }
-        self.lu = Some(j.lu());
-        Ok(())
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v, at.omega_ref);
+        self.factorise_with(at, co, &st)
+    }
+
+    fn factorise_residual(&mut self, at: &Point, co: &Coefficients, out: &mut DVector<f64>) -> Result<(), String> {
+        let (q, v) = (
+            V8::from_column_slice(at.q.as_slice()),
+            V8::from_column_slice(at.v.as_slice()),
+        );
+        let st = self.bearings(&q, &v, at.omega_ref);
+        self.factorise_with(at, co, &st)?;
+        self.residual_with(at, &st, out)
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
-        self.lu
-            .as_ref()
-            .and_then(|lu| lu.solve(r))
-            .ok_or_else(|| "integration failed: effective matrix is singular".into())
+        let mut x = r.clone();
+        self.solve_in_place(&mut x)?;
+        Ok(x)
+    }
+
+    fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
+        let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
+        let mut x = V8::from_column_slice(r.as_slice());
+        if !lu.solve_mut(&mut x) {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        r.as_mut_slice().copy_from_slice(x.as_slice());
+        Ok(())
+    }
+
+    /// The speed (imposed: ω = 4π f_grid/n) against itself: the bearings' tangent scales
+    /// with it.
+    fn drift(&self, _q: &DVector<f64>, _v: &DVector<f64>) -> Option<(f64, f64)> {
+        let w = self.reference_speed();
+        Some((w, w.abs()))
     }
 
     /// The journals inside the bearing maps at every evaluation of the sub-step, the air gap
     /// open at its end.
     fn admissible(&mut self, s: &State) -> Result<(), String> {
-        let eps = self.forces.take_max_eps();
+        let eps = std::mem::take(&mut self.max_eps).max(self.forces.take_max_eps());
         let lim = self.forces.eps_limit();
         if eps > lim {
             return Err(format!(
@@ -309,12 +417,22 @@ impl MachineSim for RigidTiltingPadSim {
     fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
         super::rigid::check_inputs(inputs)?;
         let old = self.inputs;
-        self.set_inputs(inputs);
+        // the matrices are rebuilt only when the inputs change (a step allocates nothing)
+        let changed = *inputs != old;
+        if changed {
+            self.set_inputs(inputs);
+        }
         if let Err(e) = self.check_step(h) {
-            self.set_inputs(&old);
+            if changed {
+                self.set_inputs(&old);
+            }
             return Err(e);
         }
-        if *inputs != old {
+        if changed {
+            if inputs.excitation != old.excitation {
+                // the magnetic stiffness of the tangent changes
+                self.int.stepper.invalidate();
+            }
             self.set_acceleration()?;
         }
         self.advance(h)
@@ -325,6 +443,10 @@ impl MachineSim for RigidTiltingPadSim {
     }
 
     fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
+        if let Some(i) = super::arrays::pad_bearing(which) {
+            self.forces.pad_forces(i, &self.int.state.x.q, out);
+            return;
+        }
         let q = &self.int.state.x.q;
         let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
         super::arrays::rigid_array(which, &self.mag, &q4, self.int.state.theta, self.inputs.excitation, out);
@@ -379,6 +501,7 @@ impl MachineSim for RigidTiltingPadSim {
         let inputs = Inputs::load(r)?;
         self.int = int;
         self.set_inputs(&inputs);
+        self.lu = None;
         Ok(())
     }
 

@@ -12,12 +12,13 @@
 //! [`SpeedModel::tangent`], a ring-arrow matrix factorised by the bordered banded LU. Each
 //! iteration is a few O(n) products and one O(n) solve, so the cost per step stays linear in
 //! the number of poles. The refactorisation policy is the stepper's
-//! [`Refactorisation::within_step`]: the tangent is factorised at the start of every
-//! communication step (so that the trajectory depends on the state alone, bit for bit after an
-//! FMU state restore) and again within it when Ω has moved by 2 % of the larger of Ω and the
-//! reference speed since the last factorisation, or when an iteration converges slowly; at
-//! constant speed and with the linear law the residual is linear in the acceleration, and the
-//! first iteration is exact. The stepper integrates Θ with the Newmark update of ψ:
+//! [`Refactorisation::across_steps`]: modified Newton over sub-steps and communication steps,
+//! the tangent refactorised when Ω has moved by 2 % of the larger of Ω and the reference speed
+//! since the last factorisation, when the kept tangent slows the iteration down, and when the
+//! matrices (excitation) or the breaker change; its point is saved with the state, so that a
+//! restored run refactorises there and continues bit for bit. At constant speed and with the
+//! linear law the residual is linear in the acceleration and a fresh tangent's first iteration
+//! exact. The stepper integrates Θ with the Newmark update of ψ:
 //! Θ₁ = Θ₀ + ω_s h + ψ₁ − ψ₀ (ω_s piecewise constant). A sub-step that closes an air gap or
 //! leaves a bearing's coefficient map is discarded.
 //!
@@ -133,7 +134,7 @@ impl RimSim {
         let speed = SpeedModel::new(&model, inputs.excitation, reference_speed(&model.p, inputs.f_grid))
             .map_err(|e| sim_err(0.0, e))?;
         Ok(RimSim {
-            int: Integration::new(&settings, Refactorisation::within_step(), State::zeros(n, 0)),
+            int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(n, 0)),
             model,
             settings,
             inputs,
@@ -431,8 +432,13 @@ impl Dynamics for RimSim {
         self.full_residual(&at.q, &at.v, &at.a, at.theta, &d)
     }
 
+    /// The tangent at the point, of its field speed ω_ref (a function of the point and of the
+    /// matrices, excitation and breaker, whose changes forget it).
     fn factorise(&mut self, at: &Point, c: &Coefficients) -> Result<(), String> {
-        let d = self.drive(&self.inputs);
+        let d = Drive {
+            omega_s: at.omega_ref,
+            ..self.drive(&self.inputs)
+        };
         let mut eff = self.speed.effective(&at.q, &at.v, &at.a, &d, [c.a, c.v, c.q]);
         // the state force's tangent: −c_q ∂R/∂q − c_v ∂R/∂q̇, rotor columns included
         self.state_force(&at.q, &at.v, at.theta, &d, Some((&mut eff, c.q, c.v, true)))?;
@@ -579,19 +585,28 @@ impl MachineSim for RimSim {
     fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
         rigid::check_inputs(inputs)?;
         self.check_step(h)?;
+        // the powers at the state are those of the last accepted sub-step (or of the start or
+        // the restore) at the held inputs: recomputed only when the inputs change them
+        let same_inputs = *inputs == self.inputs;
         if inputs.f_grid != self.inputs.f_grid {
             // Ω is continuous: the slip takes the change of the field speed
             let p = &self.model.p;
             self.int.state.x.v[SLOT] += p.speed(self.inputs.f_grid) - p.speed(inputs.f_grid);
         }
         let excitation_changed = inputs.excitation != self.inputs.excitation;
+        if inputs.breaker != self.inputs.breaker {
+            // the tangential magnetic law of the tangent switches
+            self.int.stepper.invalidate();
+        }
         self.inputs = *inputs;
         if excitation_changed {
             self.rebuild(inputs.excitation, inputs.f_grid)?;
             self.set_acceleration()?;
         }
-        let d = self.drive(inputs);
-        self.powers = self.powers_at(&self.int.state.x.q, &self.int.state.x.v, self.int.state.theta, &d);
+        if !same_inputs {
+            let d = self.drive(inputs);
+            self.powers = self.powers_at(&self.int.state.x.q, &self.int.state.x.v, self.int.state.theta, &d);
+        }
         self.advance(h)
     }
 
@@ -604,6 +619,14 @@ impl MachineSim for RimSim {
     }
 
     fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
+        if let Some(i) = super::arrays::pad_bearing(which) {
+            out.clear();
+            if let Some(nl) = self.active_nonlinear() {
+                let s = &self.int.state;
+                nl.pad_forces(i, &s.x.q, s.theta, self.omega(), out);
+            }
+            return;
+        }
         super::arrays::rim_array(
             which,
             &self.model,
@@ -667,10 +690,25 @@ pub fn build_rim(
     values: &crate::params::ParamValues,
     settings: SolverSettings,
 ) -> Result<RimSim, SimError> {
+    build_rim_in(
+        machine,
+        values,
+        settings,
+        &mut crate::bearing::map_cache::MapContext::none(),
+    )
+}
+
+/// [`build_rim`] with the bearing maps shared in the process or read from `ctx.dir`.
+pub fn build_rim_in(
+    machine: &crate::machine::Machine,
+    values: &crate::params::ParamValues,
+    settings: SolverSettings,
+    ctx: &mut crate::bearing::map_cache::MapContext,
+) -> Result<RimSim, SimError> {
     let mut p = RimParams::from_values(values)?.with_shapes(&machine.shapes);
     let omega_ref = p.speed(Inputs::default().f_grid);
     let bearings = if p.tilting_pad {
-        let b = super::rim_nonlinear::build_bearings(values, machine, omega_ref)?;
+        let b = super::rim_nonlinear::build_bearings_in(values, machine, omega_ref, ctx)?;
         let (k, c) = super::rim_nonlinear::centre_linearisation(&b, omega_ref);
         p.bearing_k = k;
         p.bearing_c = c;

@@ -159,6 +159,16 @@ impl RimNonlinear {
             .collect()
     }
 
+    /// Pad forces of bearing `i` for the rotating-frame hub state q at hub angle Θ, speed Ω
+    /// (the journal displacement in the stator e = R(Θ)h; [`JournalForce::pad_forces`]).
+    pub fn pad_forces(&self, i: usize, q: &DVector<f64>, theta: f64, omega: f64, out: &mut Vec<f64>) {
+        out.clear();
+        if let Some(b) = self.bearings.get(i) {
+            let e = rot(theta) * Vector2::new(q[dof::XI], q[dof::ETA]);
+            b.pad_forces([e[0], e[1]], omega, out);
+        }
+    }
+
     /// Largest eccentricity ratio with coefficient data over the bearings.
     pub fn eps_limit(&self) -> f64 {
         self.bearings.iter().map(|b| b.eps_max()).fold(f64::INFINITY, f64::min)
@@ -597,6 +607,21 @@ pub fn build_bearings(
     machine: &crate::machine::Machine,
     omega_ref: f64,
 ) -> Result<Vec<Arc<dyn JournalForce>>, SimError> {
-    let [u, l] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref)?;
+    build_bearings_in(
+        values,
+        machine,
+        omega_ref,
+        &mut crate::bearing::map_cache::MapContext::none(),
+    )
+}
+
+/// [`build_bearings`] with the maps shared in the process or read from `ctx.dir`.
+pub fn build_bearings_in(
+    values: &crate::params::ParamValues,
+    machine: &crate::machine::Machine,
+    omega_ref: f64,
+    ctx: &mut crate::bearing::map_cache::MapContext,
+) -> Result<Vec<Arc<dyn JournalForce>>, SimError> {
+    let [u, l] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref, ctx)?;
     Ok(vec![u, l])
 }

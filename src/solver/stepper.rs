@@ -193,15 +193,88 @@ impl State {
 
 /// The point at which the residual is evaluated (a sub-step's intermediate point, or the
 /// state itself for the consistent start).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Point {
     pub t: f64,
     pub theta: f64,
+    /// The machine's reference speed ω_ref over the sub-step ([`Dynamics::reference_speed`]):
+    /// a machine whose equations depend on it takes it from here, so that a tangent is a
+    /// function of its point alone (and can be refactorised exactly after a restore).
+    pub omega_ref: f64,
     pub q: DVector<f64>,
     pub v: DVector<f64>,
     pub a: DVector<f64>,
     pub y: DVector<f64>,
     pub yd: DVector<f64>,
+}
+
+impl Point {
+    /// A point of `n` second-order DOFs and `m` first-order states, all zero.
+    pub fn zeros(n: usize, m: usize) -> Self {
+        Point {
+            t: 0.0,
+            theta: 0.0,
+            omega_ref: 0.0,
+            q: DVector::zeros(n),
+            v: DVector::zeros(n),
+            a: DVector::zeros(n),
+            y: DVector::zeros(m),
+            yd: DVector::zeros(m),
+        }
+    }
+
+    /// Copy `o` into `self` (of the same sizes) without allocating.
+    pub fn assign(&mut self, o: &Point) {
+        self.t = o.t;
+        self.theta = o.theta;
+        self.omega_ref = o.omega_ref;
+        self.q.copy_from(&o.q);
+        self.v.copy_from(&o.v);
+        self.a.copy_from(&o.a);
+        self.y.copy_from(&o.y);
+        self.yd.copy_from(&o.yd);
+    }
+
+    fn save(&self, w: &mut Writer) {
+        w.f64(self.t);
+        w.f64(self.theta);
+        w.f64(self.omega_ref);
+        for v in [&self.q, &self.v, &self.a, &self.y, &self.yd] {
+            w.f64s(v.as_slice());
+        }
+    }
+
+    fn load(r: &mut Reader) -> Result<Self, BytesError> {
+        let (t, theta, omega_ref) = (r.f64()?, r.f64()?, r.f64()?);
+        let mut v = Vec::with_capacity(5);
+        for _ in 0..5 {
+            v.push(DVector::from_vec(r.f64s()?));
+        }
+        let n = v[0].len();
+        let m = v[3].len();
+        if v[1].len() != n || v[2].len() != n || v[4].len() != m {
+            return Err(BytesError::Length);
+        }
+        if ![t, theta, omega_ref]
+            .iter()
+            .chain(v.iter().flat_map(|x| x.iter()))
+            .all(|x| x.is_finite())
+        {
+            return Err(BytesError::Length);
+        }
+        let mut it = v.into_iter();
+        let mut next = || it.next().expect("five vectors");
+        Ok(Point {
+            t,
+            theta,
+            omega_ref,
+            q: next(),
+            v: next(),
+            a: next(),
+            y: next(),
+            yd: next(),
+        })
+    }
 }
 
 /// What a machine gives the stepper. Errors are reasons (a sentence), reported with the
@@ -228,6 +301,27 @@ pub trait Dynamics {
 
     /// Solve J dx = r with the last factorisation.
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String>;
+
+    /// [`Dynamics::residual`] into `out` (of length n + m). The stepper calls this one; a
+    /// machine whose step must not allocate implements it without allocation.
+    fn residual_into(&mut self, p: &Point, out: &mut DVector<f64>) -> Result<(), String> {
+        *out = self.residual(p)?;
+        Ok(())
+    }
+
+    /// [`Dynamics::solve`] in place: `r` becomes J⁻¹r.
+    fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
+        *r = self.solve(r)?;
+        Ok(())
+    }
+
+    /// [`Dynamics::factorise`] and [`Dynamics::residual_into`] at the same point, in one pass
+    /// where the machine can share the work (e.g. one evaluation of a nonlinear law for its
+    /// value and its tangent).
+    fn factorise_residual(&mut self, p: &Point, c: &Coefficients, out: &mut DVector<f64>) -> Result<(), String> {
+        self.factorise(p, c)?;
+        self.residual_into(p, out)
+    }
 
     /// Whether a completed sub-step ended in a state the model is valid for (air gap open,
     /// journal inside the bearing map, …); `Err(reason)` discards the sub-step.
@@ -256,15 +350,28 @@ pub enum Reuse {
     /// the drift measure ([`Dynamics::drift`]) has moved by more than
     /// [`Refactorisation::drift`] of its scale.
     WithinStep,
+    /// Modified Newton across sub-steps and communication steps: the tangent is kept until
+    /// the sub-step length changes, the drift measure has moved by more than
+    /// [`Refactorisation::drift`] of its scale, the machine forgets it
+    /// ([`Stepper::invalidate`]: new matrices, an input its tangent depends on), or the
+    /// convergence-rate test finds it stale: a sub-step on a kept tangent that needed
+    /// [`Refactorisation::after_iterations`] iterations or more, or whose corrections shrank
+    /// by less than [`Refactorisation::slow_contraction`], has the next sub-step start with a
+    /// fresh tangent (and within the sub-step the rule of [`Refactorisation`] applies). The
+    /// tangent's point is part of the saved state ([`Stepper::save`]), so that a restored run
+    /// refactorises there and continues bit for bit.
+    AcrossSteps,
 }
 
 /// The one refactorisation policy of the stepper: when the machine's tangent is
-/// factorised. Both settings of [`Reuse`] forget the factorisation at every communication
-/// step, so that the trajectory is a function of the state at the communication point alone
-/// (bit-exact after an FMU state restore). Within a sub-step the tangent is refactorised at
-/// the current iterate when iteration [`Refactorisation::after_iterations`] has not converged
-/// and either the tangent is older than this sub-step or the last correction contracted by
-/// less than [`Refactorisation::slow_contraction`].
+/// factorised. [`Reuse::EverySubstep`] and [`Reuse::WithinStep`] forget the factorisation at
+/// every communication step, so that the trajectory is a function of the state at the
+/// communication point alone; [`Reuse::AcrossSteps`] keeps it, and saves where it was taken
+/// with the state (bit-exact after an FMU state restore either way). Within a sub-step the
+/// tangent is refactorised at the current iterate when iteration
+/// [`Refactorisation::after_iterations`] has not converged and either the tangent is older
+/// than this sub-step or the last correction contracted by less than
+/// [`Refactorisation::slow_contraction`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Refactorisation {
     pub reuse: Reuse,
@@ -300,17 +407,29 @@ impl Refactorisation {
         }
     }
 
+    /// The machines' setting: modified Newton across sub-steps and communication steps
+    /// ([`Reuse::AcrossSteps`]), the tangent refreshed when the speed drifts by 2 %, after a
+    /// sub-step that needed 3 iterations on a kept tangent or contracted by less than ½.
+    pub fn across_steps() -> Self {
+        Refactorisation {
+            reuse: Reuse::AcrossSteps,
+            ..Self::default()
+        }
+    }
+
     /// Whether the tangent must be factorised at the start of a sub-step of length h.
     fn stale(&self, lin: &Linearisation, h: f64, drift: Option<(f64, f64)>) -> bool {
         if !lin.valid || lin.h != h {
             return true;
         }
+        let drifted = match drift {
+            Some((x, scale)) => (x - lin.drift).abs() > self.drift * scale,
+            None => false,
+        };
         match self.reuse {
             Reuse::EverySubstep => true,
-            Reuse::WithinStep => match drift {
-                Some((x, scale)) => (x - lin.drift).abs() > self.drift * scale,
-                None => false,
-            },
+            Reuse::WithinStep => drifted,
+            Reuse::AcrossSteps => drifted || lin.slow,
         }
     }
 
@@ -322,7 +441,7 @@ impl Refactorisation {
 }
 
 /// Where the current factorisation was taken (the policy's state).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Linearisation {
     /// A factorisation exists.
     pub valid: bool,
@@ -330,6 +449,12 @@ pub struct Linearisation {
     pub h: f64,
     /// The drift measure's value there.
     pub drift: f64,
+    /// [`Reuse::AcrossSteps`]: the convergence-rate test found the kept tangent stale in the
+    /// last sub-step (the next one refactorises).
+    pub slow: bool,
+    /// [`Reuse::AcrossSteps`]: the point the tangent was factorised at (`None` for the other
+    /// settings, which never keep a tangent past a communication point).
+    pub point: Option<Point>,
 }
 
 /// Work counters of a stepper (part of its state, so that a restored run counts on).
@@ -351,6 +476,59 @@ pub struct Failure {
     pub reason: String,
 }
 
+/// Buffers of a sub-step, kept between sub-steps so that a step allocates nothing (their
+/// contents never outlive a sub-step: they are not part of the state, and two steppers equal
+/// in scheme, policy, policy state and counters are equal whatever their buffers hold).
+#[derive(Clone, Debug, Default)]
+struct Work {
+    qf0: DVector<f64>,
+    vf0: DVector<f64>,
+    yf0: DVector<f64>,
+    ydm0: DVector<f64>,
+    am0: DVector<f64>,
+    /// The unknowns (a₁, ẏ₁) and the residual, then the correction.
+    x: DVector<f64>,
+    r: DVector<f64>,
+    p: Option<Point>,
+    next: State,
+}
+
+impl PartialEq for Work {
+    fn eq(&self, _: &Work) -> bool {
+        true
+    }
+}
+
+impl Work {
+    /// Size every buffer, the spare state `next` included.
+    fn size(&mut self, n: usize, m: usize) {
+        self.size_buffers(n, m);
+        if self.next.x.q.len() != n || self.next.y.len() != m {
+            self.next = State::zeros(n, m);
+        }
+    }
+
+    /// Size the buffers of a sub-step (not `next`, which [`Stepper::advance`] holds while
+    /// its sub-steps run).
+    fn size_buffers(&mut self, n: usize, m: usize) {
+        let fit = |v: &mut DVector<f64>, k: usize| {
+            if v.len() != k {
+                *v = DVector::zeros(k);
+            }
+        };
+        fit(&mut self.qf0, n);
+        fit(&mut self.vf0, n);
+        fit(&mut self.am0, n);
+        fit(&mut self.yf0, m);
+        fit(&mut self.ydm0, m);
+        fit(&mut self.x, n + m);
+        fit(&mut self.r, n + m);
+        if self.p.as_ref().is_none_or(|p| p.q.len() != n || p.y.len() != m) {
+            self.p = Some(Point::zeros(n, m));
+        }
+    }
+}
+
 /// The time stepper: scheme, policy and the policy's state.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Stepper {
@@ -358,6 +536,9 @@ pub struct Stepper {
     pub policy: Refactorisation,
     lin: Linearisation,
     stats: Stats,
+    /// A restored [`Reuse::AcrossSteps`] tangent not yet factorised in the machine.
+    restore_pending: bool,
+    work: Work,
 }
 
 /// Number and length of equal sub-steps no longer than `max_step` covering `h`, refused
@@ -413,6 +594,8 @@ impl Stepper {
             policy,
             lin: Linearisation::default(),
             stats: Stats::default(),
+            restore_pending: false,
+            work: Work::default(),
         }
     }
 
@@ -420,21 +603,29 @@ impl Stepper {
         self.stats
     }
 
-    pub fn linearisation(&self) -> Linearisation {
-        self.lin
+    pub fn linearisation(&self) -> &Linearisation {
+        &self.lin
     }
 
-    /// Forget the factorisation (the machine's tangent changed: new matrices, a restored
-    /// state).
+    /// Forget the factorisation (the machine's tangent changed: new matrices, an input the
+    /// tangent depends on).
     pub fn invalidate(&mut self) {
         self.lin.valid = false;
+        self.lin.point = None;
+        self.restore_pending = false;
     }
 
-    /// Write the policy's state and the counters.
+    /// Write the policy's state (with [`Reuse::AcrossSteps`] the tangent's point) and the
+    /// counters.
     pub fn save(&self, w: &mut Writer) {
         w.bool(self.lin.valid);
         w.f64(self.lin.h);
         w.f64(self.lin.drift);
+        w.bool(self.lin.slow);
+        w.bool(self.lin.point.is_some());
+        if let Some(p) = &self.lin.point {
+            p.save(w);
+        }
         let s = &self.stats;
         w.u64(s.last_iterations as u64);
         w.u64(s.substeps);
@@ -443,13 +634,22 @@ impl Stepper {
     }
 
     /// Read what [`Stepper::save`] wrote. A factorisation recorded as valid is not one the
-    /// machine still holds after a restore: the record is kept (it is the policy's state) but
-    /// the next step refactorises, as every step of both [`Reuse`] settings does.
+    /// machine still holds after a restore: with [`Reuse::AcrossSteps`] the next sub-step
+    /// first refactorises at the saved point (the factorisation of the straight run, to the
+    /// bit: a machine's tangent is a function of its point), the other settings refactorise at
+    /// every communication step anyway.
     pub fn load(&mut self, r: &mut Reader) -> Result<(), BytesError> {
+        let (valid, h, drift, slow) = (r.bool()?, r.f64()?, r.f64()?, r.bool()?);
+        let point = if r.bool()? { Some(Point::load(r)?) } else { None };
+        if valid && !(h.is_finite() && h > 0.0 && drift.is_finite()) {
+            return Err(BytesError::Length);
+        }
         let lin = Linearisation {
-            valid: r.bool()?,
-            h: r.f64()?,
-            drift: r.f64()?,
+            valid,
+            h,
+            drift,
+            slow,
+            point,
         };
         let last = r.u64()?;
         let stats = Stats {
@@ -458,6 +658,7 @@ impl Stepper {
             iterations: r.u64()?,
             factorisations: r.u64()?,
         };
+        self.restore_pending = lin.valid && lin.point.is_some();
         self.lin = lin;
         self.stats = stats;
         Ok(())
@@ -472,6 +673,7 @@ impl Stepper {
         let p = Point {
             t: s.t,
             theta: s.theta,
+            omega_ref: sys.reference_speed(),
             q: s.x.q.clone(),
             v: s.x.v.clone(),
             a: DVector::zeros(n),
@@ -486,7 +688,7 @@ impl Stepper {
             y: 0.0,
         };
         sys.factorise(&p, &c)?;
-        self.lin.valid = false;
+        self.invalidate();
         let r = sys.residual(&p)?;
         let x = -sys.solve(&r)?;
         if !x.iter().all(|v| v.is_finite()) {
@@ -502,81 +704,153 @@ impl Stepper {
     pub fn advance(&mut self, sys: &mut dyn Dynamics, s: &mut State, h: f64, max_step: f64) -> Result<(), Failure> {
         let fail = |s: &State, reason: String| Failure { time: s.t, reason };
         let (n, hs) = substeps(h, max_step).map_err(|r| fail(s, r))?;
-        // both Reuse settings: a fresh tangent at every communication step
-        self.lin.valid = false;
+        if self.policy.reuse != Reuse::AcrossSteps {
+            // a fresh tangent at every communication step
+            self.lin.valid = false;
+        }
         let t_end = s.t + h;
+        self.work.size(s.x.q.len(), s.y.len());
+        let mut next = std::mem::take(&mut self.work.next);
         for i in 0..n {
-            let mut next = self.substep(sys, s, hs).map_err(|r| fail(s, r))?;
-            sys.admissible(&next).map_err(|r| fail(s, r))?;
+            if let Err(r) = self.substep_into(sys, s, hs, &mut next) {
+                self.work.next = next;
+                return Err(fail(s, r));
+            }
+            if let Err(r) = sys.admissible(&next) {
+                self.work.next = next;
+                return Err(fail(s, r));
+            }
             next.t = if i + 1 == n { t_end } else { s.t + hs };
             sys.accepted(hs, s, &next);
-            *s = next;
+            std::mem::swap(s, &mut next);
         }
+        self.work.next = next;
         Ok(())
     }
 
     /// One sub-step of length h from `s`: the new state (time t + h), or the reason it failed.
     pub fn substep(&mut self, sys: &mut dyn Dynamics, s: &State, h: f64) -> Result<State, String> {
+        self.work.size(s.x.q.len(), s.y.len());
+        let mut next = State::zeros(s.x.q.len(), s.y.len());
+        self.substep_into(sys, s, h, &mut next)?;
+        Ok(next)
+    }
+
+    /// One sub-step of length h from `s` into `next` (sized like `s`), allocating nothing but
+    /// what the machine allocates.
+    fn substep_into(&mut self, sys: &mut dyn Dynamics, s: &State, h: f64, next: &mut State) -> Result<(), String> {
         let (n, m) = (s.x.q.len(), s.y.len());
         let (g, f) = (self.scheme.second, self.scheme.first);
         let c = self.scheme.coefficients(h);
         let slot = sys.rotor_slot();
         let w = sys.reference_speed();
-        // the parts of the intermediate point independent of the unknowns
-        let (qf0, vf0) = g.predictors(&s.x, h);
-        let yf0 = &s.y + &s.yd * (f.alpha_f * h * (1.0 - f.gamma));
-        let ydm0 = &s.yd * (1.0 - f.alpha_m);
-        let am0 = &s.x.a * g.alpha_m;
+        self.work.size_buffers(n, m);
+        let Work {
+            qf0,
+            vf0,
+            yf0,
+            ydm0,
+            am0,
+            x,
+            r,
+            p,
+            ..
+        } = &mut self.work;
+        let p = p.as_mut().expect("sized");
+        // the parts of the intermediate point independent of the unknowns (predictors)
+        let af = g.alpha_f;
+        for i in 0..n {
+            let (q0, v0, a0) = (s.x.q[i], s.x.v[i], s.x.a[i]);
+            qf0[i] = q0 + (v0 * h + a0 * (h * h * (0.5 - g.beta))) * (1.0 - af);
+            vf0[i] = v0 + a0 * (h * (1.0 - g.gamma) * (1.0 - af));
+            am0[i] = a0 * g.alpha_m;
+            x[i] = a0;
+        }
+        for i in 0..m {
+            yf0[i] = s.y[i] + s.yd[i] * (f.alpha_f * h * (1.0 - f.gamma));
+            ydm0[i] = s.yd[i] * (1.0 - f.alpha_m);
+            x[n + i] = s.yd[i];
+        }
         let tf = s.t + (1.0 - g.alpha_f) * h;
         let theta_f0 = s.theta + w * (1.0 - g.alpha_f) * h;
-        let point = |x: &DVector<f64>| {
-            let (a1, yd1) = (x.rows(0, n), x.rows(n, m));
-            let q = &qf0 + a1 * c.q;
-            Point {
-                t: tf,
-                theta: theta_f0 + slot.map_or(0.0, |k| q[k] - s.x.q[k]),
-                v: &vf0 + a1 * c.v,
-                a: &am0 + a1 * c.a,
-                y: &yf0 + yd1 * c.y,
-                yd: &ydm0 + yd1 * c.yd,
-                q,
+        let set_point = |p: &mut Point, x: &DVector<f64>| {
+            p.t = tf;
+            p.omega_ref = w;
+            for i in 0..n {
+                let a1 = x[i];
+                p.q[i] = qf0[i] + a1 * c.q;
+                p.v[i] = vf0[i] + a1 * c.v;
+                p.a[i] = am0[i] + a1 * c.a;
             }
+            for i in 0..m {
+                let yd1 = x[n + i];
+                p.y[i] = yf0[i] + yd1 * c.y;
+                p.yd[i] = ydm0[i] + yd1 * c.yd;
+            }
+            p.theta = theta_f0 + slot.map_or(0.0, |k| p.q[k] - s.x.q[k]);
         };
-        let mut x = DVector::zeros(n + m);
-        x.rows_mut(0, n).copy_from(&s.x.a);
-        x.rows_mut(n, m).copy_from(&s.yd);
+        if self.restore_pending {
+            // the straight run's tangent: refactorise at its saved point (not counted: the
+            // straight run counted it when it was taken)
+            self.restore_pending = false;
+            if let Some(lp) = &self.lin.point {
+                sys.factorise(lp, &self.scheme.coefficients(self.lin.h))?;
+            }
+        }
         let mut factorise = self.policy.stale(&self.lin, h, sys.drift(&s.x.q, &s.x.v));
         let mut fresh = false;
         let mut last = f64::INFINITY;
+        let mut worst_ratio: f64 = 0.0;
         let mut done = false;
+        let mut iterations = 0;
         for it in 1..=limits::NEWTON_MAX_ITERATIONS {
-            let p = point(&x);
+            set_point(p, x);
             if factorise {
-                sys.factorise(&p, &c)?;
-                self.lin = Linearisation {
-                    valid: true,
-                    h,
-                    drift: sys.drift(&p.q, &p.v).map_or(0.0, |d| d.0),
+                sys.factorise_residual(p, &c, r)?;
+                self.lin.valid = true;
+                self.lin.h = h;
+                self.lin.drift = sys.drift(&p.q, &p.v).map_or(0.0, |d| d.0);
+                self.lin.slow = false;
+                self.lin.point = match self.policy.reuse {
+                    Reuse::AcrossSteps => match self.lin.point.take() {
+                        Some(mut old) if old.q.len() == n && old.y.len() == m => {
+                            old.assign(p);
+                            Some(old)
+                        }
+                        _ => Some(p.clone()),
+                    },
+                    _ => None,
                 };
                 self.stats.factorisations += 1;
                 factorise = false;
                 fresh = true;
+            } else {
+                sys.residual_into(p, r)?;
             }
-            let r = sys.residual(&p)?;
-            let dx = sys.solve(&r)?;
-            x -= &dx;
+            sys.solve_in_place(r)?;
+            let dx = &*r;
+            let mut size: f64 = 0.0;
+            let mut finite = true;
+            for i in 0..n + m {
+                x[i] -= dx[i];
+                size = size.max(dx[i].abs());
+                finite &= x[i].is_finite();
+            }
             self.stats.iterations += 1;
             self.stats.last_iterations = it;
-            if !x.iter().all(|v| v.is_finite()) {
+            iterations = it;
+            if !finite {
                 return Err("integration failed: the state became non-finite".into());
             }
-            let size = dx.amax();
-            let stagnates = it > 1
-                && size > 0.5 * last
-                && size <= limits::NEWTON_STAGNATION * x.amax() + 10.0 * limits::NEWTON_ATOL;
-            if converged(&dx, &x, n, slot) || stagnates {
+            let xmax = x.amax();
+            let stagnates =
+                it > 1 && size > 0.5 * last && size <= limits::NEWTON_STAGNATION * xmax + 10.0 * limits::NEWTON_ATOL;
+            if converged(dx, x, n, slot) || stagnates {
                 done = true;
                 break;
+            }
+            if it > 1 {
+                worst_ratio = worst_ratio.max(size / last);
             }
             if self.policy.refactor_now(it, size / last, fresh) {
                 factorise = true;
@@ -589,17 +863,25 @@ impl Stepper {
                 limits::NEWTON_MAX_ITERATIONS
             ));
         }
+        if self.policy.reuse == Reuse::AcrossSteps && !fresh {
+            // the convergence-rate test on a kept tangent
+            self.lin.slow = iterations >= self.policy.after_iterations || worst_ratio > self.policy.slow_contraction;
+        }
         self.stats.substeps += 1;
-        let (a1, yd1) = (x.rows(0, n).into_owned(), x.rows(n, m).into_owned());
-        let kin = g.update(&s.x, a1, h);
-        let y = &s.y + (&s.yd * (1.0 - f.gamma) + &yd1 * f.gamma) * h;
-        let theta = s.theta + w * h + slot.map_or(0.0, |k| kin.q[k] - s.x.q[k]);
-        Ok(State {
-            t: s.t + h,
-            theta,
-            x: kin,
-            y,
-            yd: yd1,
-        })
+        // the Newmark and first-order updates into `next`
+        next.t = s.t + h;
+        for i in 0..n {
+            let (q0, v0, a0, a1) = (s.x.q[i], s.x.v[i], s.x.a[i], x[i]);
+            next.x.q[i] = q0 + v0 * h + (a0 * (0.5 - g.beta) + a1 * g.beta) * (h * h);
+            next.x.v[i] = v0 + (a0 * (1.0 - g.gamma) + a1 * g.gamma) * h;
+            next.x.a[i] = a1;
+        }
+        for i in 0..m {
+            let yd1 = x[n + i];
+            next.y[i] = s.y[i] + (s.yd[i] * (1.0 - f.gamma) + yd1 * f.gamma) * h;
+            next.yd[i] = yd1;
+        }
+        next.theta = s.theta + w * h + slot.map_or(0.0, |k| next.x.q[k] - s.x.q[k]);
+        Ok(())
     }
 }

@@ -5,6 +5,7 @@
 //! non-rotating, unmagnetised machine) and prints text, or JSON with `--json`.
 
 mod bearing;
+mod bearing_maps;
 mod campbell;
 mod common;
 mod describe;
@@ -55,6 +56,8 @@ enum Command {
     Harmonic(harmonic::Args),
     /// Tilting-pad bearing coefficients at a journal position (pad solver and time-domain model).
     Bearing(bearing::Args),
+    /// Precompute the tilting-pad coefficient maps of machines into a folder, or verify them.
+    BearingMaps(bearing_maps::Args),
     /// The linear equations of motion M, C, K, f at the operating point (dense, JSON).
     Matrices(matrices::Args),
 }
@@ -75,6 +78,7 @@ fn main() {
         Command::Harmonic(a) => harmonic::run(&a),
         Command::Bearing(a) => bearing::run(&a),
         Command::Matrices(a) => matrices::run(&a),
+        Command::BearingMaps(a) => bearing_maps::run(&a),
     };
     if let Err(e) = result {
         eprintln!("hydrogenerator: {e}");

@@ -1,0 +1,99 @@
+//! Heap allocations per communication step of each machine, counted by a global allocator
+//! that counts the allocations of the calling thread. The rigid machines and the Paper A rig
+//! run on fixed-size kernels and the stepper's buffers: a step allocates nothing. The flexible
+//! rim's residual still builds its vectors (its fused kernel is not written yet): its count
+//! is printed, and bounded so that it cannot grow with the number of steps.
+
+use hydrogenerator::machine::Machine;
+use hydrogenerator::sim::{self, Inputs, MachineSim};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+// SAFETY: every call is forwarded unchanged to the system allocator; the counter is a
+// thread-local `Cell` with a const initialiser (touching it never allocates).
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: the caller's contract for `alloc` is passed on.
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        // SAFETY: `p` was allocated by `System` with layout `l` (alloc above).
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: the caller's contract for `realloc` is passed on.
+        unsafe { System.realloc(p, l, new) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> u64 {
+    ALLOCATIONS.with(Cell::get)
+}
+
+/// Allocations per step of `steps` communication steps of `h` after a warm-up.
+fn per_step(name: &str, set: &[(&str, f64)], h: f64, steps: u64) -> f64 {
+    let m = Machine::load(name, None).unwrap();
+    let mut v = m.resolved_values();
+    if set.iter().any(|(k, x)| *k == "bearing.model" && *x == 1.0) {
+        // the rigid machine on the tilting pads of the flexible-rim prototype
+        let tp = Machine::load("prototype_tilting_pad", None).unwrap().resolved_values();
+        for (k, x) in &tp.0 {
+            if k.starts_with("bearing.upper.") || k.starts_with("bearing.lower.") {
+                v.set(k, *x);
+            }
+        }
+    }
+    for (k, x) in set {
+        v.set(k, *x);
+    }
+    let mut s: Box<dyn MachineSim> = sim::build(&m, &v).unwrap();
+    let inputs = Inputs::default();
+    s.initialize(0.0, &inputs).unwrap();
+    for _ in 0..3 {
+        s.step(h, &inputs).unwrap();
+    }
+    let before = allocations();
+    for _ in 0..steps {
+        s.step(h, &inputs).unwrap();
+    }
+    (allocations() - before) as f64 / steps as f64
+}
+
+#[test]
+fn a_step_of_the_rigid_machines_and_the_rig_allocates_nothing() {
+    for (name, set) in [
+        ("krangfors_g2", &[][..]),
+        ("paper_a_rig", &[][..]),
+        (
+            "krangfors_g2",
+            &[("bearing.model", 1.0), ("magnetic.k_m", 0.0), ("rotor.mass", 2000.0)][..],
+        ),
+    ] {
+        for h in [1e-3, 1e-2] {
+            let n = per_step(name, set, h, 20);
+            eprintln!("{name} {set:?}, {h} s steps: {n} allocations per step");
+            assert_eq!(n, 0.0, "{name} {set:?}: {n} heap allocations per {h} s step");
+        }
+    }
+}
+
+#[test]
+fn the_flexible_rims_allocations_per_step_do_not_grow_with_the_run() {
+    for name in ["prototype", "prototype_tilting_pad"] {
+        let a = per_step(name, &[], 1e-3, 10);
+        let b = per_step(name, &[], 1e-3, 40);
+        eprintln!("{name}: {a} / {b} allocations per 1 ms step (10 / 40 steps)");
+        assert!(b <= a + 1.0, "{name}: {a} then {b} allocations per step");
+    }
+}
