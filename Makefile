@@ -114,7 +114,8 @@ fmu: linux-lib
 	  d=target/fmu/$$m; rm -rf $$d; mkdir -p $$d/documentation; \
 	  $(LCLI) model-description --model $$m -o $$d/modelDescription.xml; \
 	  $(LCLI) documentation --model $$m -o $$d/documentation/index.html; \
-	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; fi; \
+	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; \
+	    $(LCLI) bearing-maps --output $$d/resources/bearing-maps > /dev/null; fi; \
 	  $(VPY) fmu/package.py $$d target/fmu/$$m.fmu $(FMI2_BINARIES); \
 	  echo "wrote target/fmu/$$m.fmu ($$(stat -c %s target/fmu/$$m.fmu) bytes; $$(ls $$d/binaries | paste -sd+); binaries/linux64/$$m.so needs glibc $$(objdump -T $$d/binaries/linux64/$$m.so | grep -o 'GLIBC_[0-9.]*' | sort -uV | tail -1 | cut -d_ -f2))"; \
 	done
@@ -122,7 +123,8 @@ fmu: linux-lib
 	  d=target/fmu/$$m-fmi3; rm -rf $$d; mkdir -p $$d/documentation; \
 	  $(LCLI) model-description --fmi-version 3 --model $$m -o $$d/modelDescription.xml; \
 	  $(LCLI) documentation --model $$m -o $$d/documentation/index.html; \
-	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; fi; \
+	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; \
+	    cp -r target/fmu/HydroGenerator/resources/bearing-maps $$d/resources/; fi; \
 	  $(VPY) fmu/package.py $$d target/fmu/$$m-fmi3.fmu $(FMI3_BINARIES); \
 	  echo "wrote target/fmu/$$m-fmi3.fmu ($$(stat -c %s target/fmu/$$m-fmi3.fmu) bytes; $$(ls $$d/binaries | paste -sd+))"; \
 	done

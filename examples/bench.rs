@@ -3,9 +3,10 @@
 //! writes `target/bench/report.md` and `.json`.
 //!
 //! Measured side by side in one run, each figure the min and median of `--runs` runs:
-//! - initialisation of every preset (`sim::build` + `initialize`, as the FMU's
+//! - initialisation of every preset (`sim::build_in` + `initialize`, as the FMU's
 //!   `fmi2ExitInitializationMode` does), with the bearing-map cache emptied before each run
-//!   (the first instance in a process) and the shipped maps of `--resources`;
+//!   (the first instance in a process) and the shipped maps of `--resources`, and of a second
+//!   instance in the same process (the cache warm);
 //! - the cost per internal step (sub-step) and the real-time factor of the model alone,
 //!   communication steps of 1 and 10 ms, internal step `solver.max_step` = 1 ms, full and (flexible
 //!   rim) reduced;
@@ -15,6 +16,7 @@
 //!
 //! `cargo run --release --example bench -- [--runs 5] [--quick] [--resources DIR]`
 
+use hydrogenerator::bearing::map_cache::{self, MapContext};
 use hydrogenerator::machine::{Machine, PRESETS};
 use hydrogenerator::params::ParamValues;
 use hydrogenerator::sim::{self, Inputs, MachineSim, SolverSettings};
@@ -70,17 +72,25 @@ fn values(machine: &Machine, set: &[(&str, f64)]) -> ParamValues {
     v
 }
 
-/// Build and initialise (the work of the FMU's exit from initialisation mode).
+/// Build and initialise (the work of the FMU's exit from initialisation mode), the bearing maps
+/// shared in the process, else read from `--resources`/bearing-maps (the FMU's shipped maps),
+/// else computed.
 fn build(machine: &Machine, v: &ParamValues, opts: &Opts) -> Box<dyn MachineSim> {
-    let _ = opts;
-    let mut s = sim::build(machine, v).unwrap_or_else(|e| panic!("{}: {e}", machine.name));
+    let dir = opts.resources.as_ref().map(|r| r.join("bearing-maps"));
+    let mut ctx = MapContext {
+        dir: dir.as_deref(),
+        log: &mut |_: &str| {},
+    };
+    let mut s = sim::build_in(machine, v, &mut ctx).unwrap_or_else(|e| panic!("{}: {e}", machine.name));
     s.initialize(0.0, &Inputs::default())
         .unwrap_or_else(|e| panic!("{}: {e}", machine.name));
     s
 }
 
 /// Forget the per-process bearing maps, so that a run is the first initialisation in a process.
-fn clear_caches() {}
+fn clear_caches() {
+    map_cache::clear();
+}
 
 /// Number of sub-steps of one communication step h for this machine.
 fn substeps(machine: &Machine, v: &ParamValues, h: f64) -> f64 {
@@ -137,6 +147,16 @@ fn presets(opts: &Opts) -> Value {
             drop(s);
         }
         entry.insert("init_s".into(), stats(init));
+        // a second instance in the same process (the maps of the first shared)
+        let mut init2 = Vec::new();
+        for _ in 0..opts.runs {
+            let v = values(&machine, &[]);
+            let t0 = Instant::now();
+            let s = build(&machine, &v, opts);
+            init2.push(t0.elapsed().as_secs_f64());
+            drop(s);
+        }
+        entry.insert("init_second_s".into(), stats(init2));
         let t_sim = if opts.quick { 0.05 } else { 2.0 };
         let mut variants = vec![("full", vec![])];
         if has_param(&machine, "rim.reduction") {

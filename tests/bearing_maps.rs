@@ -340,3 +340,38 @@ fn the_process_wide_cache_is_bounded_oldest_out() {
     assert!(map_cache::cached().is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_cli_writes_the_presets_maps_that_the_fmu_ships_and_verifies_them_against_the_solver() {
+    // `make fmu` writes resources/bearing-maps with `hydrogenerator bearing-maps --output`
+    let exe = env!("CARGO_BIN_EXE_hydrogenerator");
+    let dir = std::env::temp_dir().join(format!("hg-maps-cli-{}", std::process::id()));
+    let run = |args: &[&str]| std::process::Command::new(exe).args(args).output().unwrap();
+    let d = dir.to_str().unwrap();
+    let o = run(&["bearing-maps", "--machine", "paper_a_rig", "--output", d]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    assert_eq!(files.len(), 1, "{files:?}");
+    // the file is the pad solver's map of the rig's bearing, bit for bit
+    let (b, omega) = paper_a();
+    let key = MapKey::new(&b, omega);
+    assert_eq!(files[0].file_name().unwrap().to_str().unwrap(), key.file_name());
+    assert_eq!(
+        map_cache::read_file(&files[0], &key, &b).unwrap(),
+        b.map(omega).unwrap()
+    );
+    // --verify recomputes and compares byte for byte; a changed byte is found
+    let o = run(&["bearing-maps", "--machine", "paper_a_rig", "--verify", d]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut bytes = std::fs::read(&files[0]).unwrap();
+    bytes[100] ^= 1;
+    std::fs::write(&files[0], bytes).unwrap();
+    let o = run(&["bearing-maps", "--machine", "paper_a_rig", "--verify", d]);
+    assert!(!o.status.success());
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("differs"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

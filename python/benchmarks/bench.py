@@ -325,7 +325,8 @@ def report(res, base):
                 w(line)
     w("")
     w("## Initialisation [ms], the first in its process (bearing maps: shipped or computed)\n")
-    hdr = "| machine | in-process | through fmpy (instantiate … exitInitializationMode) |"
+    hdr = ("| machine | in-process | through fmpy (instantiate … exitInitializationMode) |"
+           " second instance in the process, in-process |")
     if base:
         hdr += " before in-process | before fmpy |"
     w(hdr)
@@ -334,6 +335,11 @@ def report(res, base):
         a, b = pair(e["init_s"])
         fa, fb = pair(fm["presets"][name]["init_s"])
         line = f"| {name} | {a * 1e3:.2f} / {b * 1e3:.2f} | {fa * 1e3:.2f} / {fb * 1e3:.2f} |"
+        if "init_second_s" in e:
+            sa, sb = pair(e["init_second_s"])
+            line += f" {sa * 1e3:.2f} / {sb * 1e3:.2f} |"
+        else:
+            line += " — |"
         if base:
             bi = base["product"]["presets"].get(name, {}).get("init_s")
             bf = base["fmpy"]["presets"].get(name, {}).get("init_s")

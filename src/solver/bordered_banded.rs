@@ -127,27 +127,42 @@ impl<T: ComplexField<RealField = f64> + Copy> RingArrow<T> {
 
     /// y = A x.
     pub fn mul(&self, x: &DVector<T>) -> DVector<T> {
-        let nr = self.nr;
-        assert_eq!(x.len(), self.dim());
-        let xv = |i: usize| SVector::<T, 3>::new(x[3 + 3 * i], x[4 + 3 * i], x[5 + 3 * i]);
-        let xh = SVector::<T, 3>::new(x[0], x[1], x[2]);
         let mut y = DVector::zeros(self.dim());
+        self.mul_into(x.as_slice(), y.as_mut_slice());
+        y
+    }
+
+    /// y = A x into `y` (both of length [`RingArrow::dim`]), allocation-free: one pass over the
+    /// nodes, y_i = R_i x_h + D_i x_i + U_i x_{i+1} + L_{i−1} x_{i−1} and the hub row
+    /// accumulated in the same pass (the same sums in the same order as ever, so the same bits).
+    pub fn mul_into(&self, x: &[T], y: &mut [T]) {
+        let nr = self.nr;
+        let n = self.dim();
+        assert!(
+            x.len() == n && y.len() == n,
+            "RingArrow::mul_into: lengths {} and {}, dimension {n}",
+            x.len(),
+            y.len()
+        );
+        assert!(
+            [self.hr.len(), self.rh.len(), self.d.len(), self.up.len(), self.lo.len()]
+                .iter()
+                .all(|&l| l == nr),
+            "RingArrow::mul_into: blocks of another ring"
+        );
+        let v3 = |k: usize| SVector::<T, 3>::new(x[k], x[k + 1], x[k + 2]);
+        let xh = v3(0);
         let mut yh = self.hh * xh;
         for i in 0..nr {
-            let xi = xv(i);
+            let next = if i + 1 == nr { 0 } else { i + 1 };
+            let prev = if i == 0 { nr - 1 } else { i - 1 };
+            let xi = v3(3 + 3 * i);
             yh += self.hr[i] * xi;
-            let yi = self.rh[i] * xh
-                + self.d[i] * xi
-                + self.up[i] * xv((i + 1) % nr)
-                + self.lo[(i + nr - 1) % nr] * xv((i + nr - 1) % nr);
-            for a in 0..3 {
-                y[3 + 3 * i + a] = yi[a];
-            }
+            let yi =
+                self.rh[i] * xh + self.d[i] * xi + self.up[i] * v3(3 + 3 * next) + self.lo[prev] * v3(3 + 3 * prev);
+            y[3 + 3 * i..6 + 3 * i].copy_from_slice(yi.as_slice());
         }
-        for a in 0..3 {
-            y[a] = yh[a];
-        }
-        y
+        y[..3].copy_from_slice(yh.as_slice());
     }
 
     pub fn to_dense(&self) -> DMatrix<T> {

@@ -1,0 +1,40 @@
+//! Instructions per communication step of a machine, for a profiler (a benchmark, never a
+//! test): builds and initialises the machine, runs a few steps, then `steps` communication
+//! steps of `h` inside [`measured_steps`], the function a profiler restricts its count to:
+//!
+//! `valgrind --tool=callgrind --toggle-collect=step_cost::measured_steps \`
+//! `  target/release/examples/step_cost prototype 0.001 200`
+//!
+//! The total Ir of the run divided by `steps` is the cost of one communication step (the
+//! stepper, the machine's residual and tangent, its outputs not included).
+
+use hydrogenerator::machine::Machine;
+use hydrogenerator::sim::{self, Inputs, MachineSim};
+
+#[inline(never)]
+fn measured_steps(s: &mut dyn MachineSim, h: f64, steps: usize, inputs: &Inputs) {
+    for _ in 0..steps {
+        s.step(h, inputs).expect("step");
+    }
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let name = args.next().unwrap_or_else(|| "prototype".into());
+    let h: f64 = args.next().map_or(1e-3, |s| s.parse().expect("h [s]"));
+    let steps: usize = args.next().map_or(200, |s| s.parse().expect("steps"));
+    let machine = Machine::load(&name, None).expect("machine");
+    let mut s = sim::build(&machine, &machine.resolved_values()).expect("build");
+    let inputs = Inputs::default();
+    s.initialize(0.0, &inputs).expect("initialize");
+    for _ in 0..5 {
+        s.step(h, &inputs).expect("step");
+    }
+    let t0 = std::time::Instant::now();
+    measured_steps(s.as_mut(), h, steps, &inputs);
+    let dt = t0.elapsed().as_secs_f64();
+    println!(
+        "{name}: {steps} steps of {h} s in {dt:.4} s ({:.2} µs per step)",
+        dt / steps as f64 * 1e6
+    );
+}
