@@ -485,3 +485,41 @@ fn rigid_machine_pole_forces_sum_to_the_magnetic_pull() {
     // the rigid rotor's poles do not move relative to the hub
     assert!(f.get("poles.dr", 44).1.iter().all(|x| *x == 0.0));
 }
+
+#[test]
+fn tilting_pad_pad_forces_are_the_pads_loads_not_zeros() {
+    // paper_a_rig (8 pads per bearing): through fmi3GetFloat64 the per-pad film forces, whose
+    // vectors (each pad pushes the journal away from its pivot at first_pivot + 2πk/8) add
+    // up to a force of the size of the bearing force
+    let f = Fmu3::new();
+    let name = CString::new("paper_a_rig").unwrap();
+    let r = vr("machine");
+    unsafe {
+        assert_eq!(fmi3EnterConfigurationMode(f.c), FMI3_OK);
+        assert_eq!(fmi3SetString(f.c, &r, 1, &name.as_ptr(), 1), FMI3_OK);
+        assert_eq!(fmi3ExitConfigurationMode(f.c), FMI3_OK);
+    }
+    f.init();
+    let mut t = 0.0;
+    for _ in 0..10 {
+        assert_eq!(f.step(t, 0.01).0, FMI3_OK);
+        t += 0.01;
+    }
+    let th0 = f.get("bearing.upper.first_pivot", 1).1[0];
+    for pos in ["upper", "lower"] {
+        let (s, p) = f.get(&format!("bearing.{pos}.pad_force"), 8);
+        assert_eq!(s, FMI3_OK);
+        assert!(p.iter().all(|x| x.is_finite() && *x >= 0.0), "{pos}: {p:?}");
+        assert!(p.iter().filter(|x| **x > 0.0).count() >= 4, "{pos}: loaded pads {p:?}");
+        let (sx, sy) = p.iter().enumerate().fold((0.0, 0.0), |(sx, sy), (k, x)| {
+            let a = th0 + 2.0 * std::f64::consts::PI * k as f64 / 8.0;
+            (sx - x * a.cos(), sy - x * a.sin())
+        });
+        let fb = f.get(&format!("bearing.{pos}.Fx"), 1).1[0].hypot(f.get(&format!("bearing.{pos}.Fy"), 1).1[0]);
+        let fs = sx.hypot(sy);
+        assert!(
+            fb > 0.0 && fs > 0.2 * fb && fs < 5.0 * fb,
+            "{pos}: pads {fs} N, bearing {fb} N"
+        );
+    }
+}
