@@ -6,8 +6,10 @@
 //! `  target/release/examples/step_cost prototype 0.001 200`
 //!
 //! The total Ir of the run divided by `steps` is the cost of one communication step (the
-//! stepper, the machine's residual and tangent, its outputs not included).
+//! stepper, the machine's residual and tangent, its outputs not included). A fourth argument,
+//! the FMU's `resources` folder, reads the shipped tilting-pad maps instead of computing them.
 
+use hydrogenerator::bearing::map_cache::MapContext;
 use hydrogenerator::machine::Machine;
 use hydrogenerator::sim::{self, Inputs, MachineSim};
 
@@ -24,7 +26,12 @@ fn main() {
     let h: f64 = args.next().map_or(1e-3, |s| s.parse().expect("h [s]"));
     let steps: usize = args.next().map_or(200, |s| s.parse().expect("steps"));
     let machine = Machine::load(&name, None).expect("machine");
-    let mut s = sim::build(&machine, &machine.resolved_values()).expect("build");
+    let maps = args.next().map(|r| std::path::PathBuf::from(r).join("bearing-maps"));
+    let mut ctx = MapContext {
+        dir: maps.as_deref(),
+        log: &mut |_: &str| {},
+    };
+    let mut s = sim::build_in(&machine, &machine.resolved_values(), &mut ctx).expect("build");
     let inputs = Inputs::default();
     s.initialize(0.0, &inputs).expect("initialize");
     for _ in 0..5 {
