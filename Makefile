@@ -4,6 +4,7 @@
 #   make fmu-win64    -> the same FMUs with binaries/win64 added (cross-built in a Debian root)
 #   make release-all  -> every FMU with every platform, and their sizes
 #   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy)
+#   make bench        -> target/bench/report.md and .json (speed, side by side; not a test)
 #   make test         -> Rust tests, C ABI signature test, Python tests (fmpy, libcosim),
 #                        old-distribution test (test-portability), Windows test under Wine (test-win64)
 # Only the Rust toolchain and Python 3 are needed; Python packages go to .venv (pinned), the zig
@@ -113,7 +114,8 @@ fmu: linux-lib
 	  d=target/fmu/$$m; rm -rf $$d; mkdir -p $$d/documentation; \
 	  $(LCLI) model-description --model $$m -o $$d/modelDescription.xml; \
 	  $(LCLI) documentation --model $$m -o $$d/documentation/index.html; \
-	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; fi; \
+	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; \
+	    $(LCLI) bearing-maps --output $$d/resources/bearing-maps > /dev/null; fi; \
 	  $(VPY) fmu/package.py $$d target/fmu/$$m.fmu $(FMI2_BINARIES); \
 	  echo "wrote target/fmu/$$m.fmu ($$(stat -c %s target/fmu/$$m.fmu) bytes; $$(ls $$d/binaries | paste -sd+); binaries/linux64/$$m.so needs glibc $$(objdump -T $$d/binaries/linux64/$$m.so | grep -o 'GLIBC_[0-9.]*' | sort -uV | tail -1 | cut -d_ -f2))"; \
 	done
@@ -121,7 +123,8 @@ fmu: linux-lib
 	  d=target/fmu/$$m-fmi3; rm -rf $$d; mkdir -p $$d/documentation; \
 	  $(LCLI) model-description --fmi-version 3 --model $$m -o $$d/modelDescription.xml; \
 	  $(LCLI) documentation --model $$m -o $$d/documentation/index.html; \
-	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; fi; \
+	  if [ $$m = HydroGenerator ]; then mkdir -p $$d/resources/machines; cp src/machine/presets/*.toml $$d/resources/machines/; \
+	    cp -r target/fmu/HydroGenerator/resources/bearing-maps $$d/resources/; fi; \
 	  $(VPY) fmu/package.py $$d target/fmu/$$m-fmi3.fmu $(FMI3_BINARIES); \
 	  echo "wrote target/fmu/$$m-fmi3.fmu ($$(stat -c %s target/fmu/$$m-fmi3.fmu) bytes; $$(ls $$d/binaries | paste -sd+))"; \
 	done
@@ -228,8 +231,12 @@ test-win64: fmu portability-harness
 	tools/win64.sh test target/fmu/HydroGenerator $(addprefix target/fmu/,$(PARTNERS)) && \
 	$(VPY) tools/check_fmus.py --platforms linux64,win64 target/fmu/HydroGenerator.fmu $(addprefix target/fmu/,$(addsuffix .fmu,$(PARTNERS)))
 
-bench: release
-	$(CARGO) run --release --example bench_rigid4dof
+# Benchmark (not a test; python/benchmarks/bench.py): target/bench/report.md and .json, every
+# figure the min and median of 5 runs; BASELINE=<an earlier report.json> adds a "before" column.
+BENCH_OUT ?= target/bench
+bench: fmu venv
+	$(CARGO) build --release --locked --example bench --bin hydrogenerator
+	$(VPY) python/benchmarks/bench.py --out $(BENCH_OUT) $(if $(BASELINE),--baseline $(BASELINE)) $(if $(LABEL),--label $(LABEL))
 
 clean:
 	$(CARGO) clean
