@@ -55,9 +55,12 @@ impl MachineArgs {
                 s => match (s.parse(), spec_of(k).and_then(|p| p.labels().map(|l| (p, l)))) {
                     (Ok(x), _) => x,
                     // enumeration parameters accept their labels (magnetic.model=maxwell)
-                    (Err(_), Some((p, labels))) => p
-                        .code_of(s)
-                        .ok_or_else(|| format!("--set {k}: '{s}' is not one of {}", labels.join(", ")))?,
+                    (Err(_), Some((p, labels))) => p.code_of(s).ok_or_else(|| {
+                        let hint = nearest(s, labels.iter().copied())
+                            .map(|n| format!("; did you mean '{n}'?"))
+                            .unwrap_or_default();
+                        format!("--set {k}: '{}' is not one of {}{hint}", clip(s), labels.join(", "))
+                    })?,
                     (Err(_), None) => return Err(format!("--set {k}: '{v}' is not a number")),
                 },
             };
