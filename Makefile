@@ -16,7 +16,7 @@ FMU_DIR := target/fmu/HydroGenerator
 FMU    := target/fmu/HydroGenerator.fmu
 CLI    := target/release/hydrogenerator
 
-.PHONY: all fmu demo test test-rust test-c test-python venv demo-venv model-description bench study \
+.PHONY: all fmu demo test test-rust browser test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
   zig-toolchain portability-harness
 
@@ -153,8 +153,17 @@ WIN64_AUTO = $(shell tools/root.sh check >/dev/null 2>&1 && echo 1)
 test: WIN64 = $(WIN64_AUTO)
 test: test-rust test-c test-python test-portability test-win64
 
-test-rust:
-	$(CARGO) test --release --locked
+# Headless Chromium for the documentation-page test (tests/documentation_page.rs): Debian's
+# chromium-headless-shell, installed with apt-get where it is missing and we are root; the test
+# fails without a browser under `make test` (HG_REQUIRE_BROWSER=1) and is skipped elsewhere.
+browser:
+	@command -v chromium-headless-shell >/dev/null 2>&1 || command -v chromium >/dev/null 2>&1 || \
+	  { if [ "$$(id -u)" = 0 ]; then (DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium-headless-shell || \
+	      (apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium-headless-shell)) >/dev/null; \
+	    else echo "browser: install chromium-headless-shell (Debian) for the documentation test"; fi; }
+
+test-rust: browser
+	HG_REQUIRE_BROWSER=1 $(CARGO) test --release --locked
 
 # The C test compiles against the official FMI 2.0 headers that fmpy ships.
 test-c: fmu venv

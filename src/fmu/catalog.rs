@@ -12,6 +12,7 @@ use crate::params::{ParamKind, ParamSpec};
 /// Name prefixes of the model parts and their titles, in display order. A name belongs to
 /// the part with the longest prefix `p` such that the name is `p` or starts with `p.`.
 pub const PARTS: &[(&str, &str)] = &[
+    ("machine", "Machine selection"),
     ("solver", "Solver"),
     ("init", "Initialisation"),
     ("electrical", "Electrical machine"),
@@ -29,6 +30,7 @@ pub const PARTS: &[(&str, &str)] = &[
     ("bearing.upper", "Upper tilting-pad bearing"),
     ("bearing.lower", "Lower tilting-pad bearing"),
     ("rig", "Tilting-pad rig"),
+    ("probe_pole", "Outputs of one pole"),
 ];
 
 /// Key (the prefix, or the first name segment) and title of the part `name` belongs to.
@@ -103,7 +105,7 @@ impl Entry {
     /// A value as the user writes it: enumeration label, true/false, integer or number.
     pub fn show(&self, v: f64) -> String {
         match self.ty {
-            EntryType::Boolean => (if v != 0.0 { "true" } else { "false" }).to_string(),
+            EntryType::Boolean => (if v == 0.0 { "false" } else { "true" }).to_string(),
             EntryType::Enumeration(l) => {
                 let i = v as usize;
                 if v >= 0.0 && v.fract() == 0.0 && i < l.len() {
