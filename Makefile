@@ -3,7 +3,9 @@
 #                        (glibc >= 2.17, stripped; debug info in target/fmu/bin/linux64/*.debug)
 #   make fmu-win64    -> the same FMUs with binaries/win64 added (cross-built in a Debian root)
 #   make release-all  -> every FMU with every platform, and their sizes
-#   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy)
+#   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy) and the
+#                        CLI's pictures out/*.svg, *.png (make demo-plots alone: no FMU, no Python)
+#   make readme-img   -> docs/img/*.svg, the README's pictures
 #   make test         -> Rust tests, C ABI signature test, Python tests (fmpy, libcosim),
 #                        old-distribution test (test-portability), Windows test under Wine (test-win64)
 # Only the Rust toolchain and Python 3 are needed; Python packages go to .venv (pinned), the zig
@@ -16,7 +18,7 @@ FMU_DIR := target/fmu/HydroGenerator
 FMU    := target/fmu/HydroGenerator.fmu
 CLI    := target/release/hydrogenerator
 
-.PHONY: all fmu demo test test-rust browser test-c test-python venv demo-venv model-description bench study \
+.PHONY: all fmu demo demo-plots readme-img test test-rust browser test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
   zig-toolchain portability-harness
 
@@ -144,8 +146,36 @@ model-description: release
 	set -e; for m in $(PARTNERS); do $(CLI) model-description --model $$m -o modelDescription/$$m.xml; done
 	set -e; for m in HydroGenerator $(PARTNERS); do $(CLI) model-description --fmi-version 3 --model $$m -o modelDescription/$$m-fmi3.xml; done
 
-demo: fmu demo-venv
+demo: fmu demo-venv demo-plots
 	$(VPY) python/demo.py --fmu $(FMU) --out out
+
+# The CLI's pictures (pure Rust, no Python): out/<name>.svg and .png with the printed tables in
+# out/<name>.txt. campbell: the default machine's Campbell diagram; airgap: Krangfors G2's air
+# gap over the steady unbalance orbit; modes: the default machine's rim modes; orbit: the hub
+# orbit of the default machine with the demo's residual unbalance (G 6.3, python/demo.py);
+# frf, bearing, harmonic: the other pictures.
+PLOTS_DIR ?= out
+DEMO_UNBALANCE := --set unbalance.mass=50.2 --set unbalance.radius=4.40
+demo-plots: release
+	mkdir -p $(PLOTS_DIR)
+	@set -e; for ext in svg png; do \
+	  $(CLI) campbell --points 21 --plot $(PLOTS_DIR)/campbell.$$ext > $(PLOTS_DIR)/campbell.txt; \
+	  $(CLI) orbit --machine krangfors_g2 --plot $(PLOTS_DIR)/orbit_g2.$$ext --airgap-plot $(PLOTS_DIR)/airgap.$$ext > $(PLOTS_DIR)/orbit_g2.txt; \
+	  $(CLI) modes --plot $(PLOTS_DIR)/modes.$$ext > $(PLOTS_DIR)/modes.txt; \
+	  $(CLI) orbit $(DEMO_UNBALANCE) --plot $(PLOTS_DIR)/orbit.$$ext > $(PLOTS_DIR)/orbit.txt; \
+	  $(CLI) frf --plot $(PLOTS_DIR)/frf.$$ext > $(PLOTS_DIR)/frf.txt; \
+	  $(CLI) bearing --machine paper_a_rig --eps 0.3 --plot $(PLOTS_DIR)/bearing.$$ext > $(PLOTS_DIR)/bearing.txt; \
+	  $(CLI) harmonic --machine krangfors_g2_shapes --plot $(PLOTS_DIR)/harmonic.$$ext > $(PLOTS_DIR)/harmonic.txt; \
+	done
+	@echo "wrote $$(ls $(PLOTS_DIR)/*.svg $(PLOTS_DIR)/*.png | grep -v 'demo.png' | paste -sd' ')"
+
+# The README's pictures (docs/img/), regenerated from the CLI: run after a change of the
+# default machine or of the pictures, and commit the result.
+readme-img: release
+	mkdir -p docs/img
+	$(CLI) campbell --points 21 --plot docs/img/campbell.svg > /dev/null
+	$(CLI) orbit --machine krangfors_g2 --airgap-plot docs/img/airgap.svg > /dev/null
+	$(CLI) modes --plot-modes 8 --plot docs/img/modes.svg > /dev/null
 
 # The FMUs carry the Windows DLL during the tests where a Debian root can be made (built once,
 # then used by test-c, test-python and test-win64).
