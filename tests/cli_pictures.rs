@@ -1,0 +1,432 @@
+//! The CLI's pictures and output contract (issue 11.3, 11.5 "broken pipes", 11.6):
+//! - every picture command (`--plot FILE.svg|FILE.png`) runs and writes a well-formed SVG (parsed
+//!   to the end by quick-xml, `<svg>` root with a size) and a decodable PNG (png crate: size,
+//!   not one flat colour), and the SVG carries the expected axis labels with units;
+//! - a standard output closed early (`| head`) ends every command with status 0 or SIGPIPE
+//!   (141 in a shell) and without a panic message;
+//! - `--json` is one object with `schema_version` 1, `machine` and `model`, and the same mode keys
+//!   on every model; `--csv` has units in the header.
+
+use std::io::{BufRead, BufReader, Read};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_hydrogenerator");
+
+fn out_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_pictures");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> String {
+    let o = Command::new(BIN).args(args).output().expect("runs");
+    assert!(
+        o.status.success(),
+        "{args:?}: {}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).expect("UTF-8 output")
+}
+
+/// The texts of an SVG (its `<text>` elements), after checking the file is well-formed XML
+/// with an `<svg>` root of positive size.
+fn svg_texts(path: &Path) -> Vec<String> {
+    use quick_xml::events::Event;
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut r = quick_xml::Reader::from_str(&text);
+    let mut texts = Vec::new();
+    let (mut root, mut depth, mut in_text) = (None::<String>, 0i32, false);
+    let mut cur = String::new();
+    loop {
+        match r.read_event() {
+            Ok(Event::Start(e)) => {
+                let name = e.name().as_ref().to_string();
+                if root.is_none() {
+                    for a in e.attributes() {
+                        let a = a.unwrap();
+                        if matches!(a.key.as_ref(), "width" | "height") {
+                            let v: f64 = a.value.parse().unwrap();
+                            assert!(v > 100.0, "{}: svg size {v}", path.display());
+                        }
+                    }
+                    root = Some(name.clone());
+                }
+                in_text = name == "text";
+                cur.clear();
+                depth += 1;
+            }
+            Ok(Event::End(_)) => {
+                depth -= 1;
+                if in_text && !cur.trim().is_empty() {
+                    texts.push(cur.trim().to_string());
+                }
+                in_text = false;
+            }
+            Ok(Event::Text(t)) if in_text => cur.push_str(&t.xml10_content()),
+            Ok(Event::GeneralRef(g)) if in_text => match g.resolve_char_ref() {
+                Ok(Some(c)) => cur.push(c),
+                _ => cur.push_str(match g.xml10_content().as_ref() {
+                    "amp" => "&",
+                    "lt" => "<",
+                    "gt" => ">",
+                    "quot" => "\"",
+                    "apos" => "'",
+                    other => panic!("{}: unknown entity &{other};", path.display()),
+                }),
+            },
+            Ok(Event::Eof) => break,
+            Ok(_) => {}
+            Err(e) => panic!(
+                "{}: not well-formed XML at {}: {e}",
+                path.display(),
+                r.buffer_position()
+            ),
+        }
+    }
+    assert_eq!(root.as_deref(), Some("svg"), "{}: root element", path.display());
+    assert_eq!(depth, 0, "{}: unclosed elements", path.display());
+    texts
+}
+
+/// Decode a PNG; check its size and that it is not one flat colour.
+fn check_png(path: &Path) {
+    let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut dec = png::Decoder::new(f).read_info().expect("PNG header");
+    let mut buf = vec![0; dec.output_buffer_size()];
+    let info = dec.next_frame(&mut buf).expect("PNG image data");
+    assert!(
+        info.width >= 400 && info.height >= 300,
+        "{}: {}x{}",
+        path.display(),
+        info.width,
+        info.height
+    );
+    let px = &buf[..info.buffer_size()];
+    let first = &px[..3];
+    let differing = px.chunks(3).filter(|p| p != &first).count();
+    assert!(
+        differing > px.len() / 300,
+        "{}: almost blank ({differing} pixels differ)",
+        path.display()
+    );
+}
+
+/// Run `args --plot NAME.svg` and `--plot NAME.png`; every `labels` entry must be one of the
+/// SVG's texts or a part of one.
+fn picture(name: &str, args: &[&str], labels: &[&str]) {
+    let d = out_dir();
+    let svg = d.join(format!("{name}.svg"));
+    let png = d.join(format!("{name}.png"));
+    for p in [&svg, &png] {
+        let _ = std::fs::remove_file(p);
+        let mut a: Vec<&str> = args.to_vec();
+        let ps = p.to_str().unwrap();
+        a.extend(["--plot", ps]);
+        run(&a);
+    }
+    let texts = svg_texts(&svg);
+    for l in labels {
+        assert!(
+            texts.iter().any(|t| t.contains(l)),
+            "{name}: no text with '{l}' in the SVG; texts: {texts:?}"
+        );
+    }
+    check_png(&png);
+}
+
+#[test]
+fn campbell_pictures() {
+    // rigid machine: 1x, 2x and pole-passing lines, crossings, damping colour scale
+    picture(
+        "campbell_g2",
+        &["campbell", "--machine", "krangfors_g2"],
+        &[
+            "rotor speed [rpm]",
+            "rotational frequency [Hz]",
+            "natural frequency, fixed frame [Hz]",
+            "damping ratio ζ [-]",
+            "1×",
+            "2×",
+            "44×",
+            "crossing (critical speed)",
+            "Crossings",
+        ],
+    );
+    picture(
+        "campbell_rim",
+        &["campbell", "--points", "3"],
+        &[
+            "rotor speed [rpm]",
+            "natural frequency, stator frame [Hz]",
+            "52×",
+            "ring bending n=3",
+        ],
+    );
+}
+
+#[test]
+fn mode_shape_pictures() {
+    picture(
+        "modes_rim",
+        &["modes", "--plot-modes", "4"],
+        &[
+            "Modes of the flexible rim",
+            "Hz rotor",
+            "Hz stator",
+            "ζ",
+            "ring bending n=3",
+        ],
+    );
+    picture(
+        "modes_g2",
+        &["modes", "--machine", "krangfors_g2"],
+        &["Modes — krangfors_g2", "Hz, ζ", "whirl forward", "whirl backward"],
+    );
+}
+
+#[test]
+fn orbit_and_air_gap_pictures() {
+    let d = out_dir();
+    let gap = d.join("orbit_airgap.svg");
+    let gap_png = d.join("orbit_airgap.png");
+    let plot = d.join("orbit_g2.svg");
+    run(&[
+        "orbit",
+        "--machine",
+        "krangfors_g2",
+        "--plot",
+        plot.to_str().unwrap(),
+        "--airgap-plot",
+        gap.to_str().unwrap(),
+    ]);
+    run(&[
+        "orbit",
+        "--machine",
+        "krangfors_g2",
+        "--airgap-plot",
+        gap_png.to_str().unwrap(),
+    ]);
+    let t = svg_texts(&plot);
+    for l in ["x, stator frame [µm]", "y, stator frame [µm]", "forward radius 99.5 µm"] {
+        assert!(t.iter().any(|s| s.contains(l)), "orbit: '{l}' in {t:?}");
+    }
+    let t = svg_texts(&gap);
+    for l in [
+        "stator bore",
+        "smallest gap",
+        "min 12.4 mm",
+        "0°",
+        "90°",
+        "nominal rotor (gap 12.5 mm)",
+    ] {
+        assert!(t.iter().any(|s| s.contains(l)), "air gap: '{l}' in {t:?}");
+    }
+    check_png(&gap_png);
+    // the flexible rim on tilting pads with an unbalance: the hub orbit and the pads' clearance
+    picture(
+        "orbit_tp",
+        &[
+            "orbit",
+            "--machine",
+            "prototype_tilting_pad",
+            "--set",
+            "unbalance.mass=50.2",
+            "--set",
+            "unbalance.radius=4.4",
+        ],
+        &["x, stator frame [µm]", "y, stator frame [µm]", "clearance"],
+    );
+}
+
+#[test]
+fn frf_harmonic_bearing_ump_simulate_pictures() {
+    picture("frf", &["frf"], &["|H| [m/N]", "phase [deg]", "frequency [Hz]"]);
+    picture(
+        "harmonic",
+        &["harmonic", "--machine", "krangfors_g2_shapes"],
+        &["|F| [N]", "|M| [N m]", "|q| [m]", "frequency [Hz]"],
+    );
+    picture(
+        "bearing",
+        &["bearing", "--machine", "paper_a_rig", "--eps", "0.3"],
+        &[
+            "eccentricity ratio ε = |e|/c [-]",
+            "kxx [MN/m]",
+            "kyy [MN/m]",
+            "cxx [kN s/m]",
+        ],
+    );
+    picture(
+        "ump",
+        &["ump", "--machine", "krangfors_g2", "--eps", "0.3"],
+        &["Air gap", "stator bore", "smallest gap", "min 8.75 mm"],
+    );
+    picture(
+        "simulate",
+        &["simulate", "--machine", "krangfors_g2", "--stop", "0.05"],
+        &["Air gap at t = 0.05 s", "stator bore", "smallest gap"],
+    );
+}
+
+#[test]
+fn a_bad_plot_path_is_an_error_not_a_panic() {
+    let o = Command::new(BIN)
+        .args(["modes", "--machine", "krangfors_g2", "--plot", "x.gif"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.starts_with("hydrogenerator: ") && !e.contains("panicked"), "{e}");
+    let o = Command::new(BIN)
+        .args(["modes", "--machine", "krangfors_g2", "--plot", "/nonexistent-dir/x.svg"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
+}
+
+/// Exit status 0, or the end by SIGPIPE; no panic message.
+fn quiet_end(args: &[&str], status: std::process::ExitStatus, stderr: &str) {
+    use std::os::unix::process::ExitStatusExt;
+    assert!(
+        status.success() || status.signal() == Some(libc::SIGPIPE),
+        "{args:?}: {status}; stderr: {stderr}"
+    );
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("Broken pipe"),
+        "{args:?}: {stderr}"
+    );
+}
+
+#[test]
+fn a_closed_pipe_ends_every_command_quietly() {
+    let commands: &[&[&str]] = &[
+        &["modes"],
+        &["modes", "--machine", "krangfors_g2", "--json"],
+        &["campbell", "--machine", "krangfors_g2", "--csv"],
+        &["frf"],
+        &["orbit", "--machine", "krangfors_g2"],
+        &["harmonic", "--machine", "krangfors_g2_shapes"],
+        &["ump", "--machine", "krangfors_g2", "--eps", "0.2"],
+        &["params", "--long"],
+        &["presets"],
+        &["model-description"],
+        &["simulate", "--machine", "krangfors_g2", "--stop", "0.2"],
+    ];
+    for args in commands {
+        // the reader closes before the first write
+        let mut c = Command::new(BIN)
+            .args(*args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(c.stdout.take());
+        let mut err = String::new();
+        c.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        quiet_end(args, c.wait().unwrap(), &err);
+    }
+    // `| head -1` on a long output: one line read, then the pipe closed
+    let args = ["simulate", "--machine", "krangfors_g2", "--stop", "2"];
+    let mut c = Command::new(BIN)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(c.stdout.take().unwrap()).read_line(&mut line).unwrap();
+    assert!(line.starts_with("time [s],"), "{line}");
+    let mut err = String::new();
+    c.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    quiet_end(&args, c.wait().unwrap(), &err);
+    // and as a user types it, in a shell
+    let o = Command::new("bash")
+        .arg("-c")
+        .arg(format!(
+            "'{BIN}' params --machine krangfors_g2 --long | head -n 2 >/dev/null; echo ${{PIPESTATUS[0]}}"
+        ))
+        .output()
+        .unwrap();
+    let code = String::from_utf8_lossy(&o.stdout).trim().to_string();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(code == "0" || code == "141", "status {code}");
+    assert!(!err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
+}
+
+#[test]
+fn json_has_the_schema_version_and_the_same_mode_keys_on_every_model() {
+    let parse = |args: &[&str]| -> serde_json::Value {
+        let mut a = args.to_vec();
+        a.push("--json");
+        serde_json::from_str(&run(&a)).unwrap_or_else(|e| panic!("{args:?}: not JSON: {e}"))
+    };
+    let keys = [
+        "frequency_hz",
+        "damping_ratio",
+        "natural_frequency_hz",
+        "eigenvalue_re",
+        "eigenvalue_im",
+        "kind",
+        "direction",
+        "wave_number",
+        "fixed_frame_frequency_hz",
+        "unstable",
+        "overdamped",
+    ];
+    for machine in ["prototype", "krangfors_g2", "prototype_tilting_pad"] {
+        let v = parse(&["modes", "--machine", machine]);
+        assert_eq!(v["schema_version"], 1, "{machine}");
+        assert_eq!(v["machine"], machine);
+        let modes = v["modes"].as_array().expect("modes: [..] at the top level");
+        assert!(!modes.is_empty());
+        for k in keys {
+            assert!(modes.iter().all(|m| m.get(k).is_some()), "{machine}: mode key {k}");
+        }
+    }
+    for args in [
+        &["campbell", "--machine", "krangfors_g2"][..],
+        &["frf"],
+        &["orbit", "--machine", "krangfors_g2"],
+        &["harmonic", "--machine", "krangfors_g2_shapes"],
+        &["ump", "--machine", "krangfors_g2", "--eps", "0.2"],
+        &["params", "--machine", "krangfors_g2"],
+    ] {
+        let v = parse(args);
+        assert!(v.is_object(), "{args:?}");
+        assert_eq!(v["schema_version"], 1, "{args:?}");
+        assert!(v["machine"].is_string() && v["model"].is_string(), "{args:?}");
+    }
+    // simulate writes a time series: CSV only
+    let o = Command::new(BIN).args(["simulate", "--json"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn csv_headers_carry_units() {
+    for args in [
+        &["modes", "--machine", "krangfors_g2"][..],
+        &["campbell", "--machine", "krangfors_g2"],
+        &["orbit", "--machine", "krangfors_g2"],
+        &["harmonic", "--machine", "krangfors_g2_shapes"],
+        &["ump", "--machine", "krangfors_g2", "--eps", "0.2"],
+    ] {
+        let mut a = args.to_vec();
+        a.push("--csv");
+        let out = run(&a);
+        let mut lines = out.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let n = header.len();
+        assert!(
+            header.iter().filter(|h| h.ends_with(']')).count() * 2 > n,
+            "{args:?}: {header:?}"
+        );
+        let rows: Vec<&str> = lines.collect();
+        assert!(!rows.is_empty(), "{args:?}: no rows");
+        for r in &rows {
+            assert_eq!(r.split(',').count(), n, "{args:?}: row {r}");
+        }
+    }
+}
