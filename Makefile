@@ -153,7 +153,8 @@ demo: fmu demo-venv demo-plots
 # out/<name>.txt. campbell: the default machine's Campbell diagram; airgap: Krangfors G2's air
 # gap over the steady unbalance orbit; modes: the default machine's rim modes; orbit: the hub
 # orbit of the default machine with the demo's residual unbalance (G 6.3, python/demo.py);
-# frf, bearing, harmonic: the other pictures.
+# orbit_rig: Paper A's rig in the time domain, journals in their clearance; frf, bearing,
+# harmonic: the other pictures.
 PLOTS_DIR ?= out
 DEMO_UNBALANCE := --set unbalance.mass=50.2 --set unbalance.radius=4.40
 demo-plots: release
@@ -166,6 +167,7 @@ demo-plots: release
 	  $(CLI) frf --plot $(PLOTS_DIR)/frf.$$ext > $(PLOTS_DIR)/frf.txt; \
 	  $(CLI) bearing --machine paper_a_rig --eps 0.3 --plot $(PLOTS_DIR)/bearing.$$ext > $(PLOTS_DIR)/bearing.txt; \
 	  $(CLI) harmonic --machine krangfors_g2_shapes --plot $(PLOTS_DIR)/harmonic.$$ext > $(PLOTS_DIR)/harmonic.txt; \
+	  $(CLI) simulate --machine paper_a_rig --stop 0.5 --step 2e-4 --orbit-from 0.3 --orbit-plot $(PLOTS_DIR)/orbit_rig.$$ext -o $(PLOTS_DIR)/orbit_rig.csv; \
 	done
 	@echo "wrote $$(ls $(PLOTS_DIR)/*.svg $(PLOTS_DIR)/*.png | grep -v 'demo.png' | paste -sd' ')"
 

@@ -271,6 +271,61 @@ fn frf_harmonic_bearing_ump_simulate_pictures() {
 }
 
 #[test]
+fn time_domain_orbit_with_clearance_circles() {
+    // Paper A's rig: the journals in their 130 µm clearance; the three paths coincide (symmetric
+    // rotor) and the legend says so
+    let d = out_dir();
+    let csv = d.join("orbit_rig.csv");
+    for ext in ["svg", "png"] {
+        let f = d.join(format!("orbit_rig.{ext}"));
+        let args = [
+            "simulate",
+            "--machine",
+            "paper_a_rig",
+            "--stop",
+            "0.2",
+            "--step",
+            "2e-4",
+            "--orbit-from",
+            "0.1",
+            "-o",
+            csv.to_str().unwrap(),
+            "--orbit-plot",
+            f.to_str().unwrap(),
+        ];
+        run(&args);
+    }
+    let t = svg_texts(&d.join("orbit_rig.svg"));
+    for l in [
+        "Orbit, t = 0.1 … 0.2 s — paper_a_rig (time domain)",
+        "x, stator frame [µm]",
+        "y, stator frame [µm]",
+        "clearance, upper and lower bearing (130 µm)",
+        "upper journal in its bearing (on rotor centre",
+        "t = 0.1 s",
+        "1500.00 rpm",
+    ] {
+        assert!(t.iter().any(|s| s.contains(l)), "rig orbit: '{l}' in {t:?}");
+    }
+    check_png(&d.join("orbit_rig.png"));
+    let o = Command::new(BIN)
+        .args([
+            "simulate",
+            "--machine",
+            "paper_a_rig",
+            "--stop",
+            "0.01",
+            "--orbit-from",
+            "0.02",
+            "--orbit-plot",
+            "x.svg",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "--orbit-from after --stop is refused");
+}
+
+#[test]
 fn a_bad_plot_path_is_an_error_not_a_panic() {
     let o = Command::new(BIN)
         .args(["modes", "--machine", "krangfors_g2", "--plot", "x.gif"])

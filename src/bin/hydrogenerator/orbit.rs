@@ -33,8 +33,8 @@ pub struct Args {
 }
 
 /// The radial clearances of the machine's tilting-pad guide bearings (none for linear ones).
-fn clearance_circles(r: &Resolved) -> Vec<RefCircle> {
-    let tilting = r.values.0.get("bearing.model").copied() == Some(1.0);
+pub fn clearance_circles(r: &Resolved) -> Vec<RefCircle> {
+    let tilting = r.machine.model == ModelKind::TiltingPadRig || r.values.0.get("bearing.model").copied() == Some(1.0);
     if !tilting {
         return Vec::new();
     }
@@ -91,6 +91,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                     }],
                     circles: clearance_circles(&r),
                     notes: notes.clone(),
+                    closed: true,
+                    start_label: "rotor angle Θ = 0".into(),
                 };
                 plot::save(path, &fig)?;
             }
@@ -201,6 +203,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                     ],
                     circles: clearance_circles(&r),
                     notes: notes.clone(),
+                    closed: true,
+                    start_label: "rotor angle Θ = 0".into(),
                 };
                 plot::save(path, &fig)?;
             }

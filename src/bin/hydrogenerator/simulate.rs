@@ -2,6 +2,7 @@
 
 use crate::common::{MachineArgs, Resolved, SpeedArgs};
 use crate::plot;
+use hydrogenerator::bearing::spec::{BearingParams, Position};
 use hydrogenerator::machine::ModelKind;
 use hydrogenerator::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use hydrogenerator::mechanics::rigid4dof::Rigid4DofParams;
@@ -26,6 +27,83 @@ pub struct Args {
     /// CSV file (stdout when absent).
     #[arg(short, long)]
     pub output: Option<std::path::PathBuf>,
+    /// Also draw the time-domain orbit to FILE.svg or FILE.png: the rotor (hub) centre and, on
+    /// tilting-pad bearings, each journal in its bearing with the clearance circle.
+    #[arg(long, value_name = "FILE")]
+    pub orbit_plot: Option<std::path::PathBuf>,
+    /// The orbit picture shows the run from this time on [s] (e.g. after the start transient).
+    #[arg(long, default_value_t = 0.0, value_name = "T")]
+    pub orbit_from: f64,
+}
+
+/// Orbit samples of one output step: rotor (hub) centre and the journals in the upper and
+/// lower bearing (ε c (cos φ, sin φ) from the bearings' eccentricity and load-angle outputs).
+#[derive(Default)]
+struct OrbitTrace {
+    centre: Vec<(f64, f64)>,
+    upper: Vec<(f64, f64)>,
+    lower: Vec<(f64, f64)>,
+}
+
+impl OrbitTrace {
+    fn push(&mut self, o: &sim::Outputs, clearance: [f64; 2]) {
+        self.centre.push((o.shaft_x, o.shaft_y));
+        let j = |e: f64, phi: f64, c: f64| (e * c * phi.cos(), e * c * phi.sin());
+        self.upper.push(j(
+            o.bearing_upper_eccentricity,
+            o.bearing_upper_load_angle,
+            clearance[0],
+        ));
+        self.lower.push(j(
+            o.bearing_lower_eccentricity,
+            o.bearing_lower_load_angle,
+            clearance[1],
+        ));
+    }
+
+    fn figure(self, r: &Resolved, a: &Args, end: f64) -> plot::orbit::Orbit {
+        use plot::orbit::OrbitCurve;
+        let circles = crate::orbit::clearance_circles(r);
+        let centre = if r.machine.model == ModelKind::FlexibleRim {
+            "hub centre"
+        } else {
+            "rotor centre"
+        };
+        let mut curves = vec![OrbitCurve {
+            label: format!("{centre} (shaft.x, shaft.y)"),
+            points: self.centre,
+        }];
+        if !circles.is_empty() {
+            curves.push(OrbitCurve {
+                label: "upper journal in its bearing".into(),
+                points: self.upper,
+            });
+            curves.push(OrbitCurve {
+                label: "lower journal in its bearing".into(),
+                points: self.lower,
+            });
+        }
+        let tick = |t: f64| crate::plot::tick(t, 1e-3 * a_stop_scale(end));
+        let operating = if r.machine.model == ModelKind::TiltingPadRig {
+            let w = r.values.0.get("rig.speed").copied().unwrap_or(f64::NAN);
+            crate::pictures::speed_note(w)
+        } else {
+            format!("f_grid {} Hz, excitation {}", r.inputs.f_grid, r.inputs.excitation)
+        };
+        plot::orbit::Orbit {
+            title: format!(
+                "Orbit, t = {} … {} s — {} (time domain)",
+                tick(a.orbit_from),
+                tick(end),
+                r.machine.name
+            ),
+            curves,
+            circles,
+            notes: vec![operating, format!("output every {} s", a.step)],
+            closed: false,
+            start_label: format!("t = {} s", tick(a.orbit_from)),
+        }
+    }
 }
 
 /// Time span used to round the printed time (to a millionth of it).
@@ -112,16 +190,33 @@ pub fn run(a: &Args) -> Result<(), String> {
             .collect::<Vec<_>>()
             .join(",")
     };
+    if a.orbit_plot.is_some() && !(a.orbit_from >= 0.0 && a.orbit_from < a.stop) {
+        return Err(format!("--orbit-from {}: must lie in [0, --stop)", a.orbit_from));
+    }
+    let clearance = [Position::Upper, Position::Lower]
+        .map(|p| BearingParams::from_values(p, &r.values).map_or(0.0, |b| b.geometry.clearance));
+    let mut trace = OrbitTrace::default();
+    let mut record = |t: f64, o: &sim::Outputs| {
+        if a.orbit_plot.is_some() && t >= a.orbit_from - 1e-9 * a.step {
+            trace.push(o, clearance);
+        }
+    };
     writeln!(out, "{}", header.join(",")).map_err(|e| e.to_string())?;
     writeln!(out, "{}", row(s.time(), &s.outputs())).map_err(|e| e.to_string())?;
+    record(s.time(), &s.outputs());
     let n = (a.stop / a.step).round() as usize;
     for _ in 0..n {
         s.step(a.step, &r.inputs).map_err(|e| e.to_string())?;
-        writeln!(out, "{}", row(s.time(), &s.outputs())).map_err(|e| e.to_string())?;
+        let o = s.outputs();
+        writeln!(out, "{}", row(s.time(), &o)).map_err(|e| e.to_string())?;
+        record(s.time(), &o);
     }
     out.flush().map_err(|e| e.to_string())?;
     if let Some(path) = &a.m.plot {
         airgap_at_end(&r, s.as_ref(), path)?;
+    }
+    if let Some(path) = &a.orbit_plot {
+        plot::save(path, &trace.figure(&r, a, s.time()))?;
     }
     Ok(())
 }

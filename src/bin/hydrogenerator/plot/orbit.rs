@@ -5,7 +5,8 @@ use super::{font, legend, marker, nice_max, palette, tick, title_style, Figure, 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// One closed orbit [m], sampled in the order of the rotor angle (first sample: Θ = 0).
+/// One orbit [m]: a steady one sampled in the order of the rotor angle (first sample: Θ = 0,
+/// closed), or a time-domain path (first sample: its start).
 #[derive(Clone, Debug)]
 pub struct OrbitCurve {
     pub label: String,
@@ -27,6 +28,17 @@ pub struct Orbit {
     pub circles: Vec<RefCircle>,
     /// Lines of text under the legend (speed, unbalance, radii …).
     pub notes: Vec<String>,
+    /// Steady orbits are closed (last sample joined to the first); a time-domain path is not.
+    pub closed: bool,
+    /// What the dot on each curve's first sample marks ("rotor angle Θ = 0", "t = 0.3 s").
+    pub start_label: String,
+}
+
+/// Whether curve `b` lies on curve `a` (same samples within `tol` [m]). Coinciding curves are
+/// drawn as nested bands (the earlier one wider underneath), so that every one stays visible,
+/// and the legend says which lies on which.
+fn coincides(a: &[(f64, f64)], b: &[(f64, f64)], tol: f64) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| (p.0 - q.0).hypot(p.1 - q.1) <= tol)
 }
 
 /// Unit for lengths up to `x` [m]: (name, metres per unit).
@@ -113,13 +125,32 @@ impl Figure for Orbit {
         }
         let area = chart.plotting_area().strip_coord_spec();
         let base = chart.plotting_area().get_base_pixel();
+        let extent = self
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter())
+            .map(|p| p.0.hypot(p.1))
+            .fold(0.0f64, f64::max);
+        let tol = 5e-3 * extent.max(f64::MIN_POSITIVE);
         for (i, c) in self.curves.iter().enumerate() {
             let col = palette(i);
             let mut pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0 / u, p.1 / u)).collect();
-            if let Some(&p0) = pts.first() {
-                pts.push(p0);
+            if self.closed {
+                if let Some(&p0) = pts.first() {
+                    pts.push(p0);
+                }
             }
-            chart.draw_series(LineSeries::new(pts.clone(), col.stroke_width(2)))?;
+            let under = self.curves[..i].iter().find(|e| coincides(&e.points, &c.points, tol));
+            let above = self.curves[i + 1..]
+                .iter()
+                .filter(|e| coincides(&e.points, &c.points, tol))
+                .count();
+            let width = 2 + 3 * u32::try_from(above).unwrap_or(0).min(4);
+            let label = match under {
+                Some(e) => format!("{} (on {})", c.label, e.label),
+                None => c.label.clone(),
+            };
+            chart.draw_series(LineSeries::new(pts.clone(), col.stroke_width(width)))?;
             if let Some(&(x0, y0)) = pts.first() {
                 let p = chart.backend_coord(&(x0, y0));
                 marker(&area, 'o', (p.0 - base.0, p.1 - base.1), 5, col, true)?;
@@ -153,9 +184,9 @@ impl Figure for Orbit {
                     ))?;
                 }
             }
-            keys.push(Key::Line(col, 2, false, c.label.clone()));
+            keys.push(Key::Line(col, width, false, label));
         }
-        keys.push(Key::Marker('o', BLACK, true, "rotor angle Θ = 0".into()));
+        keys.push(Key::Marker('o', BLACK, true, self.start_label.clone()));
         keys.push(Key::Text("arrow: direction of travel".into(), false));
         let y = legend(&side, 10, 20, &keys, 14)?;
         let notes: Vec<Key> = std::iter::once(Key::Text("Operating point".into(), true))
