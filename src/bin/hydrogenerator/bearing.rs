@@ -145,8 +145,8 @@ fn map_figure(
         panels.push(pc);
     }
     // order: stiffness row, then damping row
-    let (ks, cs): (Vec<(usize, Panel)>, Vec<(usize, Panel)>) =
-        panels.into_iter().enumerate().partition(|(i, _)| i % 2 == 0);
+    type Numbered = Vec<(usize, Panel)>;
+    let (ks, cs): (Numbered, Numbered) = panels.into_iter().enumerate().partition(|(i, _)| i % 2 == 0);
     let panels: Vec<Panel> = ks.into_iter().chain(cs).map(|(_, p)| p).collect();
     Ok(Lines {
         title: format!(

@@ -87,7 +87,7 @@ fn plot_campbell(
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
-    if a.points == 0 || !(a.to >= a.from) || a.from < 0.0 {
+    if a.points == 0 || a.to.is_nan() || a.from.is_nan() || a.to < a.from || a.from < 0.0 {
         return Err("campbell: need --points >= 1 and 0 <= --from <= --to".into());
     }
     let fs: Vec<f64> = (0..a.points)

@@ -133,7 +133,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             ))
         }
     };
-    if a.points < 2 || !(a.to > a.from) || a.from < 0.0 {
+    if a.points < 2 || a.to.is_nan() || a.from.is_nan() || a.to <= a.from || a.from < 0.0 {
         return Err("frf: need --points >= 2 and 0 <= --from < --to".into());
     }
     let p = RimParams::from_values(&r.values)

@@ -172,7 +172,7 @@ impl Figure for AirGap {
         for (li, layer) in self.layers.iter().enumerate() {
             let col = fills[li % 2];
             for p in &layer.poles {
-                if min.map_or(true, |m| p.gap < m.0) {
+                if min.is_none_or(|m| p.gap < m.0) {
                     min = Some((p.gap, *p, li));
                 }
                 let arc: Vec<(f64, f64)> = (0..=12)

@@ -155,7 +155,7 @@ pub fn damping_color(zeta: f64, zmax: f64) -> RGBColor {
 
 /// Smallest of 1, 2, 2.5, 5 × 10^k not below `x` (> 0).
 pub fn nice_ceil(x: f64) -> f64 {
-    if !(x > 0.0) || !x.is_finite() {
+    if !x.is_finite() || x <= 0.0 {
         return 1.0;
     }
     let p = 10f64.powf(x.log10().floor());
@@ -169,7 +169,7 @@ pub fn nice_ceil(x: f64) -> f64 {
 
 /// Axis end for data up to `x` (> 0): a multiple of a 1-2-2.5-5 step of about a sixth of `x`.
 pub fn nice_max(x: f64) -> f64 {
-    if !(x > 0.0) || !x.is_finite() {
+    if !x.is_finite() || x <= 0.0 {
         return 1.0;
     }
     let step = nice_ceil(x / 6.0);
