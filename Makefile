@@ -176,8 +176,13 @@ demo-plots: release
 readme-img: release
 	mkdir -p docs/img
 	$(CLI) campbell --points 21 --plot docs/img/campbell.svg > /dev/null
-	$(CLI) orbit --machine krangfors_g2 --airgap-plot docs/img/airgap.svg > /dev/null
+	$(CLI) orbit --machine krangfors_g2 --plot docs/img/orbit.svg --airgap-plot docs/img/airgap.svg > /dev/null
 	$(CLI) modes --plot-modes 8 --plot docs/img/modes.svg > /dev/null
+	$(CLI) simulate --machine paper_a_rig --stop 0.5 --step 2e-4 --orbit-from 0.3 --orbit-plot docs/img/orbit_rig.svg -o /dev/null
+	$(CLI) frf --plot docs/img/frf.svg > /dev/null
+	$(CLI) bearing --machine paper_a_rig --eps 0.3 --plot docs/img/bearing.svg > /dev/null
+	$(CLI) harmonic --machine krangfors_g2_shapes --plot docs/img/harmonic.svg > /dev/null
+	$(CLI) ump --machine krangfors_g2 --eps 0.3 --plot docs/img/ump.svg > /dev/null
 
 # The FMUs carry the Windows DLL during the tests where a Debian root can be made (built once,
 # then used by test-c, test-python and test-win64).
