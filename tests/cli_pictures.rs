@@ -485,3 +485,107 @@ fn csv_headers_carry_units() {
         }
     }
 }
+
+/// Exit status 2 and the message on standard error.
+fn refused(args: &[&str]) -> String {
+    let o = Command::new(BIN).args(args).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "{args:?} should be refused");
+    assert!(o.stdout.is_empty(), "{args:?}: nothing on stdout when refused");
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn set_accepts_labels_and_suggests_names_speed_rpm_and_bearing_refusal() {
+    // enumeration labels, and the code
+    let by_label = run(&[
+        "modes",
+        "--machine",
+        "krangfors_g2",
+        "--set",
+        "magnetic.model=maxwell",
+        "--json",
+    ]);
+    let by_code = run(&[
+        "modes",
+        "--machine",
+        "krangfors_g2",
+        "--set",
+        "magnetic.model=1",
+        "--json",
+    ]);
+    assert_eq!(by_label, by_code);
+    let e = refused(&["modes", "--machine", "krangfors_g2", "--set", "magnetic.model=maxwel"]);
+    assert!(e.contains("not one of linear, maxwell; did you mean 'maxwell'?"), "{e}");
+    let e = refused(&["modes", "--machine", "krangfors_g2", "--set", "shaft.lenght=2"]);
+    assert!(e.contains("did you mean 'shaft.length'?"), "{e}");
+    // --speed-rpm gives f_grid = n p / 120 (44 poles: 136.36 rpm is 50 Hz)
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "modes",
+        "--machine",
+        "krangfors_g2",
+        "--speed-rpm",
+        "120",
+        "--json",
+    ]))
+    .unwrap();
+    assert!((v["f_grid"].as_f64().unwrap() - 44.0).abs() < 1e-12, "{}", v["f_grid"]);
+    assert!((v["speed_rad_s"].as_f64().unwrap() - 4.0 * std::f64::consts::PI).abs() < 1e-9);
+    let e = refused(&[
+        "modes",
+        "--machine",
+        "krangfors_g2",
+        "--speed-rpm",
+        "120",
+        "--set",
+        "f_grid=40",
+    ]);
+    assert!(e.contains("use one"), "{e}");
+    // bearing: a machine without tilting pads is refused unless --pads names a geometry
+    let e = refused(&["bearing", "--machine", "prototype", "--eps", "0.5"]);
+    assert!(e.contains("--pads"), "{e}");
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "bearing",
+        "--machine",
+        "prototype",
+        "--pads",
+        "prototype_tilting_pad",
+        "--eps",
+        "0.3",
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(v["pads_from"], "prototype_tilting_pad");
+    assert!(
+        v["perturbation"]["stiffness_N_per_m"]["kxx"].as_f64().unwrap() > 1e8,
+        "a 1.2 m bearing, not the lab rig's pads"
+    );
+    // params: every entry with unit, range, default and value, grouped by part
+    let v: serde_json::Value = serde_json::from_str(&run(&["params", "--machine", "krangfors_g2", "--json"])).unwrap();
+    let groups = v["groups"].as_array().unwrap();
+    assert_eq!(groups[0]["part"], "inputs");
+    let all: Vec<&serde_json::Value> = groups.iter().flat_map(|g| g["entries"].as_array().unwrap()).collect();
+    for e in &all {
+        for k in [
+            "name",
+            "causality",
+            "type",
+            "unit",
+            "min",
+            "max",
+            "default",
+            "value",
+            "source",
+            "description",
+        ] {
+            assert!(e.get(k).is_some(), "params entry {} lacks {k}", e["name"]);
+        }
+    }
+    let pc = all.iter().find(|e| e["name"] == "pole.count").unwrap();
+    assert_eq!(
+        (pc["type"].as_str(), pc["value"].as_f64(), pc["source"].as_str()),
+        (Some("Integer"), Some(44.0), Some("machine"))
+    );
+    let mm = all.iter().find(|e| e["name"] == "magnetic.model").unwrap();
+    assert_eq!(mm["type"], "Enumeration");
+    assert_eq!(mm["labels"], serde_json::json!(["linear", "maxwell"]));
+}
