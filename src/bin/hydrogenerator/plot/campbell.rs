@@ -260,21 +260,30 @@ impl Figure for Campbell {
             .axis_desc_style(font(17))
             .draw()?;
         let area = chart.plotting_area().strip_coord_spec();
-        // excitation lines
+        // excitation lines; the labels of lines ending at the right edge are pushed apart
+        // vertically (1× and 2× end close together when the modes reach far above them)
         let grey = RGBColor(110, 110, 110);
+        let mut right: Vec<(f64, (i32, i32))> = Vec::new();
         for &k in &self.orders {
             let n_top = if k > 0.0 { (60.0 * fmax / k).min(n1) } else { n1 };
             let pts = [(n0, k * n0 / 60.0), (n_top, k * n_top / 60.0)];
             chart.draw_series(LineSeries::new(pts, grey.stroke_width(1)))?;
             let (px, py) = chart.backend_coord(&(n_top, k * n_top / 60.0));
             // at the top edge above the plot, or at the right end inside it
-            let pos = if n_top < n1 {
-                Pos::new(HPos::Center, VPos::Bottom)
+            if n_top < n1 {
+                let pos = Pos::new(HPos::Center, VPos::Bottom);
+                full.draw_text(&order_label(k), &font(14).color(&grey).pos(pos), (px, py - 3))?;
             } else {
-                Pos::new(HPos::Right, VPos::Bottom)
-            };
-            let off = if n_top < n1 { (px, py - 3) } else { (px - 3, py - 3) };
-            full.draw_text(&order_label(k), &font(14).color(&grey).pos(pos), off)?;
+                right.push((k, (px - 3, py - 3)));
+            }
+        }
+        let want: Vec<i32> = right.iter().map(|r| r.1 .1).collect();
+        let lo = chart.plotting_area().get_base_pixel().1 + 14;
+        let hi = chart.backend_coord(&(n1, 0.0)).1 - 2;
+        let got = spread_labels(&want, 14, lo, hi);
+        for (&(k, (px, _)), y) in right.iter().zip(got) {
+            let pos = Pos::new(HPos::Right, VPos::Bottom);
+            full.draw_text(&order_label(k), &font(14).color(&grey).pos(pos), (px, y))?;
         }
         // marked speeds
         for m in &self.marks {
