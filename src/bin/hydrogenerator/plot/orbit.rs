@@ -41,6 +41,9 @@ fn coincides(a: &[(f64, f64)], b: &[(f64, f64)], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| (p.0 - q.0).hypot(p.1 - q.1) <= tol)
 }
 
+/// Orbits with a largest radius below this [m] are drawn as a point.
+const POINT_ORBIT: f64 = 1e-9;
+
 /// Unit for lengths up to `x` [m]: (name, metres per unit).
 pub fn length_unit(x: f64) -> (&'static str, f64) {
     if x < 1e-3 {
@@ -71,13 +74,17 @@ impl Figure for Orbit {
             .map(|p| p.0.hypot(p.1))
             .filter(|r| r.is_finite())
             .fold(0.0f64, f64::max);
+        // an orbit below a nanometre is a point (a centred, balanced machine): the scale is
+        // then the clearance, or a micrometre, not the rounding noise of the solution
+        let point = rmax_orbit < POINT_ORBIT;
         // circles far outside the orbits (more than 20x) are stated in the notes, not drawn
         let drawn: Vec<&RefCircle> = self
             .circles
             .iter()
-            .filter(|c| c.radius > 0.0 && (rmax_orbit == 0.0 || c.radius <= 20.0 * rmax_orbit))
+            .filter(|c| c.radius > 0.0 && (point || c.radius <= 20.0 * rmax_orbit))
             .collect();
-        let rmax = drawn.iter().map(|c| c.radius).fold(rmax_orbit, f64::max).max(1e-12);
+        let floor = if point { 1e-6 } else { 1e-12 };
+        let rmax = drawn.iter().map(|c| c.radius).fold(rmax_orbit, f64::max).max(floor);
         let (uname, u) = length_unit(rmax);
         let lim = nice_max(1.08 * rmax / u);
         let mut chart = ChartBuilder::on(&main)
@@ -191,6 +198,7 @@ impl Figure for Orbit {
         let y = legend(&side, 10, 20, &keys, 14)?;
         let notes: Vec<Key> = std::iter::once(Key::Text("Operating point".into(), true))
             .chain(self.notes.iter().map(|n| Key::Text(n.clone(), false)))
+            .chain(point.then(|| Key::Text("every orbit below 1 nm: drawn as a point".into(), false)))
             .chain(
                 self.circles
                     .iter()
