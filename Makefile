@@ -162,7 +162,7 @@ demo-plots: release
 	@set -e; for ext in svg png; do \
 	  $(CLI) campbell --points 21 --plot $(PLOTS_DIR)/campbell.$$ext > $(PLOTS_DIR)/campbell.txt; \
 	  $(CLI) orbit --machine krangfors_g2 --plot $(PLOTS_DIR)/orbit_g2.$$ext --airgap-plot $(PLOTS_DIR)/airgap.$$ext > $(PLOTS_DIR)/orbit_g2.txt; \
-	  $(CLI) modes --plot $(PLOTS_DIR)/modes.$$ext > $(PLOTS_DIR)/modes.txt; \
+	  $(CLI) modes --plot $(PLOTS_DIR)/modes.$$ext --animate $(PLOTS_DIR)/modes_animated.svg > $(PLOTS_DIR)/modes.txt; \
 	  $(CLI) orbit $(DEMO_UNBALANCE) --plot $(PLOTS_DIR)/orbit.$$ext > $(PLOTS_DIR)/orbit.txt; \
 	  $(CLI) frf --plot $(PLOTS_DIR)/frf.$$ext > $(PLOTS_DIR)/frf.txt; \
 	  $(CLI) bearing --machine paper_a_rig --eps 0.3 --plot $(PLOTS_DIR)/bearing.$$ext > $(PLOTS_DIR)/bearing.txt; \

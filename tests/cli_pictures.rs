@@ -184,6 +184,26 @@ fn mode_shape_pictures() {
         &["modes", "--machine", "krangfors_g2"],
         &["Modes — krangfors_g2", "Hz, ζ", "whirl forward", "whirl backward"],
     );
+    // the animated SVG: 24 frames in turn over 2 s, the mode at phases 0°, 15°, … 345°
+    let anim = out_dir().join("modes_animated.svg");
+    run(&["modes", "--plot-modes", "2", "--animate", anim.to_str().unwrap()]);
+    let texts = svg_texts(&anim);
+    for deg in [0, 90, 180, 345] {
+        let l = format!("mode at phase {deg}°; largest");
+        assert!(texts.iter().any(|t| t == &l), "{l}");
+    }
+    let svg = std::fs::read_to_string(&anim).unwrap();
+    assert_eq!(svg.matches("<animate attributeName=\"visibility\"").count(), 24);
+    assert_eq!(
+        svg.matches("<g visibility=\"visible\">").count(),
+        1,
+        "the first frame shows without SMIL"
+    );
+    let o = Command::new(BIN)
+        .args(["modes", "--animate", "x.png"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "an animation is an SVG");
 }
 
 #[test]

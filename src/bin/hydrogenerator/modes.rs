@@ -2,7 +2,10 @@
 
 use crate::common::{print_csv, print_json, MachineArgs, SpeedArgs};
 use crate::mode_table;
-use crate::pictures::{rigid_mode_shapes, rim_mode_shapes, speed_note};
+use crate::pictures::{rigid_mode_shapes, rim_mode_shapes, rim_mode_shapes_at, speed_note};
+
+/// Frames of the animated mode shapes (one period).
+const ANIMATION_FRAMES: usize = 24;
 use crate::plot;
 use hydrogenerator::analysis::rigid4dof::classified_modes;
 use hydrogenerator::analysis::rim_modes::{self, RimMode};
@@ -22,6 +25,10 @@ pub struct Args {
     /// Flexible-rim model: how many modes `--plot` draws (lowest first).
     #[arg(long, default_value_t = 12)]
     pub plot_modes: usize,
+    /// Flexible-rim model: also write the mode shapes as an animated SVG (FILE.svg), each mode
+    /// oscillating through one period in 2 s (24 frames; SMIL, shown by browsers).
+    #[arg(long, value_name = "FILE")]
+    pub animate: Option<std::path::PathBuf>,
 }
 
 /// One text line per mode of the flexible-rim model.
@@ -118,6 +125,16 @@ pub fn run(a: &Args) -> Result<(), String> {
             if let Some(path) = &a.m.plot {
                 let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
                 plot::save(path, &rim_mode_shapes(title, &model, &ms, a.plot_modes))?;
+            }
+            if let Some(path) = &a.animate {
+                let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
+                let frames: Vec<_> = (0..ANIMATION_FRAMES)
+                    .map(|k| {
+                        let phase = 2.0 * std::f64::consts::PI * k as f64 / ANIMATION_FRAMES as f64;
+                        rim_mode_shapes_at(title.clone(), &model, &ms, a.plot_modes, phase)
+                    })
+                    .collect();
+                plot::save_animated_svg(path, &frames, 2.0)?;
             }
             if a.m.csv {
                 print_csv(&mode_table::header(), &mode_table::rim_rows(&ms));

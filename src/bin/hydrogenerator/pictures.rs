@@ -116,6 +116,12 @@ pub fn len_note(name: &str, x: f64) -> String {
 /// nodes (hub translation included), the poles as radial ticks from the rim to the pole face
 /// turned with the section rotation, the plates from the hub, over the undeformed machine.
 pub fn rim_mode_shapes(title: String, model: &RimModel, modes: &[RimMode], count: usize) -> ModeShapes {
+    rim_mode_shapes_at(title, model, modes, count, 0.0)
+}
+
+/// The rim modes at the phase `phase` [rad] of their oscillation: the shape Re(ŝ e^{iφ}) (ŝ
+/// normalised by its largest translation), the frames of the animated picture.
+pub fn rim_mode_shapes_at(title: String, model: &RimModel, modes: &[RimMode], count: usize, phase: f64) -> ModeShapes {
     let p = &model.p;
     let rr = p.rim_radius;
     let nn = p.ring_nodes();
@@ -160,7 +166,8 @@ pub fn rim_mode_shapes(title: String, model: &RimModel, modes: &[RimMode], count
         if c.norm() == 0.0 {
             continue;
         }
-        let re = |i: usize| (s[i] / c).re;
+        let rot = Complex64::from_polar(1.0, phase);
+        let re = |i: usize| (s[i] / c * rot).re;
         let (hx, hy) = (amp * re(dof::XI), amp * re(dof::ETA));
         let node = |i: usize, r: f64, lever: f64| {
             let a = angle(i);
@@ -238,7 +245,7 @@ pub fn rim_mode_shapes(title: String, model: &RimModel, modes: &[RimMode], count
         ],
         notes: vec![
             "rotating frame; real part of the".into(),
-            "mode at phase 0; largest".into(),
+            format!("mode at phase {:.0}°; largest", phase.to_degrees()),
             "displacement drawn as 15 % of".into(),
             format!("the rim radius ({} m)", rr),
             "black dot: pole 1".into(),

@@ -97,6 +97,57 @@ pub fn save(path: &Path, fig: &impl Figure) -> Result<(), String> {
     Ok(())
 }
 
+/// Write `frames` as one animated SVG that shows them in turn, `period` [s] for all, repeating
+/// (SMIL `<animate>` of each frame's visibility, discrete: browsers play it, a viewer without
+/// SMIL shows the first frame).
+pub fn save_animated_svg(path: &Path, frames: &[impl Figure], period: f64) -> Result<(), String> {
+    register_font();
+    if Format::of(path)? != Format::Svg {
+        return Err(format!("--animate {}: an animation is written as .svg", path.display()));
+    }
+    let Some(first) = frames.first() else {
+        return Err("--animate: no frames".into());
+    };
+    let size = first.size();
+    let n = frames.len();
+    let mut out = format!(
+        "<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" xmlns=\"http://www.w3.org/2000/svg\">\n",
+        w = size.0,
+        h = size.1
+    );
+    for (k, fig) in frames.iter().enumerate() {
+        let mut s = String::new();
+        {
+            let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
+            fig.draw(&root)
+                .map_err(|e| format!("--animate {}: {e}", path.display()))?;
+            root.present()
+                .map_err(|e| format!("--animate {}: {e}", path.display()))?;
+        }
+        // the frame's content without its own <svg> element
+        let body = s
+            .split_once('>')
+            .and_then(|(_, rest)| rest.rsplit_once("</svg>"))
+            .map_or("", |(b, _)| b);
+        let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+        let (values, times) = match (k, k + 1 == n) {
+            (0, true) => ("visible".to_string(), "0".to_string()),
+            (0, false) => ("visible;hidden".to_string(), format!("0;{b:.6}")),
+            (_, true) => ("hidden;visible".to_string(), format!("0;{a:.6}")),
+            _ => ("hidden;visible;hidden".to_string(), format!("0;{a:.6};{b:.6}")),
+        };
+        let _ = std::fmt::Write::write_fmt(
+            &mut out,
+            format_args!(
+                "<g visibility=\"{}\"><animate attributeName=\"visibility\" values=\"{values}\" keyTimes=\"{times}\" calcMode=\"discrete\" dur=\"{period}s\" repeatCount=\"indefinite\"/>{body}</g>\n",
+                if k == 0 { "visible" } else { "hidden" }
+            ),
+        );
+    }
+    out.push_str("</svg>\n");
+    std::fs::write(path, out).map_err(|e| format!("--animate {}: {e}", path.display()))
+}
+
 /// Text style of the given size.
 pub fn font(size: u32) -> TextStyle<'static> {
     (FAMILY, size).into_font().color(&BLACK)
