@@ -3,8 +3,10 @@
 #                        (glibc >= 2.17, stripped; debug info in target/fmu/bin/linux64/*.debug)
 #   make fmu-win64    -> the same FMUs with binaries/win64 added (cross-built in a Debian root)
 #   make release-all  -> every FMU with every platform, and their sizes
-#   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy)
+#   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy) and the
+#                        CLI's pictures out/*.svg, *.png (make demo-plots alone: no FMU, no Python)
 #   make bench        -> target/bench/report.md and .json (speed, side by side; not a test)
+#   make readme-img   -> docs/img/*.svg, the README's pictures
 #   make test         -> Rust tests, C ABI signature test, Python tests (fmpy, libcosim),
 #                        old-distribution test (test-portability), Windows test under Wine (test-win64)
 # Only the Rust toolchain and Python 3 are needed; Python packages go to .venv (pinned), the zig
@@ -17,7 +19,7 @@ FMU_DIR := target/fmu/HydroGenerator
 FMU    := target/fmu/HydroGenerator.fmu
 CLI    := target/release/hydrogenerator
 
-.PHONY: all fmu demo test test-lint test-rust test-c test-python venv demo-venv model-description bench study \
+.PHONY: all fmu demo demo-plots readme-img test test-lint test-rust browser test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
   zig-toolchain portability-harness
 
@@ -147,8 +149,43 @@ model-description: release
 	set -e; for m in $(PARTNERS); do $(CLI) model-description --model $$m -o modelDescription/$$m.xml; done
 	set -e; for m in HydroGenerator $(PARTNERS); do $(CLI) model-description --fmi-version 3 --model $$m -o modelDescription/$$m-fmi3.xml; done
 
-demo: fmu demo-venv
+demo: fmu demo-venv demo-plots
 	$(VPY) python/demo.py --fmu $(FMU) --out out
+
+# The CLI's pictures (pure Rust, no Python): out/<name>.svg and .png with the printed tables in
+# out/<name>.txt. campbell: the default machine's Campbell diagram; airgap: Krangfors G2's air
+# gap over the steady unbalance orbit; modes: the default machine's rim modes; orbit: the hub
+# orbit of the default machine with the demo's residual unbalance (G 6.3, python/demo.py);
+# orbit_rig: Paper A's rig in the time domain, journals in their clearance; frf, bearing,
+# harmonic: the other pictures.
+PLOTS_DIR ?= out
+DEMO_UNBALANCE := --set unbalance.mass=50.2 --set unbalance.radius=4.40
+demo-plots: release
+	mkdir -p $(PLOTS_DIR)
+	@set -e; for ext in svg png; do \
+	  $(CLI) campbell --points 21 --plot $(PLOTS_DIR)/campbell.$$ext > $(PLOTS_DIR)/campbell.txt; \
+	  $(CLI) orbit --machine krangfors_g2 --plot $(PLOTS_DIR)/orbit_g2.$$ext --airgap-plot $(PLOTS_DIR)/airgap.$$ext > $(PLOTS_DIR)/orbit_g2.txt; \
+	  $(CLI) modes --plot $(PLOTS_DIR)/modes.$$ext --animate $(PLOTS_DIR)/modes_animated.svg > $(PLOTS_DIR)/modes.txt; \
+	  $(CLI) orbit $(DEMO_UNBALANCE) --plot $(PLOTS_DIR)/orbit.$$ext > $(PLOTS_DIR)/orbit.txt; \
+	  $(CLI) frf --plot $(PLOTS_DIR)/frf.$$ext > $(PLOTS_DIR)/frf.txt; \
+	  $(CLI) bearing --machine paper_a_rig --eps 0.3 --plot $(PLOTS_DIR)/bearing.$$ext > $(PLOTS_DIR)/bearing.txt; \
+	  $(CLI) harmonic --machine krangfors_g2_shapes --plot $(PLOTS_DIR)/harmonic.$$ext > $(PLOTS_DIR)/harmonic.txt; \
+	  $(CLI) simulate --machine paper_a_rig --stop 0.5 --step 2e-4 --orbit-from 0.3 --orbit-plot $(PLOTS_DIR)/orbit_rig.$$ext -o $(PLOTS_DIR)/orbit_rig.csv; \
+	done
+	@echo "wrote $$(ls $(PLOTS_DIR)/*.svg $(PLOTS_DIR)/*.png | grep -v 'demo.png' | paste -sd' ')"
+
+# The README's pictures (docs/img/), regenerated from the CLI: run after a change of the
+# default machine or of the pictures, and commit the result.
+readme-img: release
+	mkdir -p docs/img
+	$(CLI) campbell --points 21 --plot docs/img/campbell.svg > /dev/null
+	$(CLI) orbit --machine krangfors_g2 --plot docs/img/orbit.svg --airgap-plot docs/img/airgap.svg > /dev/null
+	$(CLI) modes --plot-modes 8 --plot docs/img/modes.svg > /dev/null
+	$(CLI) simulate --machine paper_a_rig --stop 0.5 --step 2e-4 --orbit-from 0.3 --orbit-plot docs/img/orbit_rig.svg -o /dev/null
+	$(CLI) frf --plot docs/img/frf.svg > /dev/null
+	$(CLI) bearing --machine paper_a_rig --eps 0.3 --plot docs/img/bearing.svg > /dev/null
+	$(CLI) harmonic --machine krangfors_g2_shapes --plot docs/img/harmonic.svg > /dev/null
+	$(CLI) ump --machine krangfors_g2 --eps 0.3 --plot docs/img/ump.svg > /dev/null
 
 # The FMUs carry the Windows DLL during the tests where a Debian root can be made (built once,
 # then used by test-c, test-python and test-win64).
@@ -156,8 +193,17 @@ WIN64_AUTO = $(shell tools/root.sh check >/dev/null 2>&1 && echo 1)
 test: WIN64 = $(WIN64_AUTO)
 test: test-lint test-rust test-c test-python test-portability test-win64
 
-test-rust:
-	$(CARGO) test --release --locked
+# Headless Chromium for the documentation-page test (tests/documentation_page.rs): Debian's
+# chromium-headless-shell, installed with apt-get where it is missing and we are root; the test
+# fails without a browser under `make test` (HG_REQUIRE_BROWSER=1) and is skipped elsewhere.
+browser:
+	@command -v chromium-headless-shell >/dev/null 2>&1 || command -v chromium >/dev/null 2>&1 || \
+	  { if [ "$$(id -u)" = 0 ]; then (DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium-headless-shell || \
+	      (apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium-headless-shell)) >/dev/null; \
+	    else echo "browser: install chromium-headless-shell (Debian) for the documentation test"; fi; }
+
+test-rust: browser
+	HG_REQUIRE_BROWSER=1 $(CARGO) test --release --locked
 
 # The whole crate (library, CLI, tests, examples) is clippy-clean and formatted; a new warning
 # fails the suite. Crate-wide allowances and their reasons: Cargo.toml [lints.clippy].

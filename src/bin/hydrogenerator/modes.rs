@@ -1,6 +1,12 @@
 //! `hydrogenerator modes`: complex modes at the operating point.
 
-use crate::common::{print_json, MachineArgs};
+use crate::common::{print_csv, print_json, MachineArgs, SpeedArgs};
+use crate::mode_table;
+use crate::pictures::{rigid_mode_shapes, rim_mode_shapes, rim_mode_shapes_at, speed_note};
+
+/// Frames of the animated mode shapes (one period).
+const ANIMATION_FRAMES: usize = 24;
+use crate::plot;
 use hydrogenerator::analysis::rigid4dof::classified_modes;
 use hydrogenerator::analysis::rim_modes::{self, RimMode};
 use hydrogenerator::machine::ModelKind;
@@ -11,9 +17,18 @@ use hydrogenerator::mechanics::rim::{RimModel, RimParams};
 pub struct Args {
     #[command(flatten)]
     pub m: MachineArgs,
+    #[command(flatten)]
+    pub speed: SpeedArgs,
     /// Flexible-rim model: list at most this many modes (lowest natural frequencies).
     #[arg(long, default_value_t = 40)]
     pub max_modes: usize,
+    /// Flexible-rim model: how many modes `--plot` draws (lowest first).
+    #[arg(long, default_value_t = 12)]
+    pub plot_modes: usize,
+    /// Flexible-rim model: also write the mode shapes as an animated SVG (FILE.svg), each mode
+    /// oscillating through one period in 2 s (24 frames; SMIL, shown by browsers).
+    #[arg(long, value_name = "FILE")]
+    pub animate: Option<std::path::PathBuf>,
 }
 
 /// One text line per mode of the flexible-rim model.
@@ -44,7 +59,8 @@ pub fn rim_table(ms: &[RimMode]) {
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
-    let r = a.m.resolve()?;
+    let mut r = a.m.resolve()?;
+    a.speed.apply(&a.m, &mut r)?;
     match r.machine.model {
         ModelKind::TiltingPadRig => {
             Err("not available for the tilting-pad rig (nonlinear bearings): use `simulate`".into())
@@ -53,14 +69,21 @@ pub fn run(a: &Args) -> Result<(), String> {
             let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;
             let omega = p.speed(r.inputs.f_grid);
             let ms = classified_modes(&p, omega, r.inputs.excitation).ok_or("singular mass matrix")?;
-            if a.m.json {
+            if let Some(path) = &a.m.plot {
+                let title = format!("Modes — {} (rigid 4-DOF), {}", r.machine.name, speed_note(omega));
+                plot::save(path, &rigid_mode_shapes(title, &p, &ms))?;
+            }
+            if a.m.csv {
+                print_csv(&mode_table::header(), &mode_table::rigid_rows(&ms));
+            } else if a.m.json {
                 print_json(&serde_json::json!({
                     "machine": r.machine.name,
                     "model": r.machine.model.id(),
                     "f_grid": r.inputs.f_grid,
                     "excitation": r.inputs.excitation,
                     "speed_rad_s": omega,
-                    "modes": ms,
+                    "frame": "fixed (stator)",
+                    "modes": mode_table::rigid_json(&ms),
                 }));
             } else {
                 println!(
@@ -99,7 +122,23 @@ pub fn run(a: &Args) -> Result<(), String> {
             let mats = model.matrices(omega, r.inputs.excitation).map_err(|e| e.to_string())?;
             let mut ms = rim_modes::modes(&model, &mats).map_err(|e| e.to_string())?;
             ms.truncate(a.max_modes);
-            if a.m.json {
+            if let Some(path) = &a.m.plot {
+                let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
+                plot::save(path, &rim_mode_shapes(title, &model, &ms, a.plot_modes))?;
+            }
+            if let Some(path) = &a.animate {
+                let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
+                let frames: Vec<_> = (0..ANIMATION_FRAMES)
+                    .map(|k| {
+                        let phase = 2.0 * std::f64::consts::PI * k as f64 / ANIMATION_FRAMES as f64;
+                        rim_mode_shapes_at(title.clone(), &model, &ms, a.plot_modes, phase)
+                    })
+                    .collect();
+                plot::save_animated_svg(path, &frames, 2.0)?;
+            }
+            if a.m.csv {
+                print_csv(&mode_table::header(), &mode_table::rim_rows(&ms));
+            } else if a.m.json {
                 print_json(&serde_json::json!({
                     "machine": r.machine.name,
                     "model": r.machine.model.id(),

@@ -1,6 +1,6 @@
 //! `hydrogenerator ump`: magnetic pull on the rigid rotor held at a relative eccentricity.
 
-use crate::common::{print_json, MachineArgs};
+use crate::common::{num, print_csv, print_json, MachineArgs};
 use hydrogenerator::machine::ModelKind;
 use hydrogenerator::magnetics::airgap::mean_pull;
 use hydrogenerator::magnetics::MagneticModel;
@@ -43,7 +43,46 @@ pub fn run(a: &Args) -> Result<(), String> {
             };
             let closed = mean_pull(mag.geom.radius(), mag.geom.length, mag.config.b0 * e, a.eps);
             let (gap, gap_at) = mag.min_gap(&q, th);
-            if a.m.json {
+            if let Some(path) = &a.m.plot {
+                let notes = vec![
+                    format!(
+                        "rotor held at ε = {} ({}) towards {}°",
+                        a.eps,
+                        crate::plot::orbit::fmt_len(a.eps * d0),
+                        a.angle
+                    ),
+                    format!("rotor angle Θ = {}°, excitation {e}", a.rotor_angle),
+                    format!("pull Fx = {:.4e} N, Fy = {:.4e} N", total[0], total[1]),
+                    format!("magnetic law: {:?}", mag.model()),
+                ];
+                let fig = crate::pictures::rigid_airgap(
+                    format!("Air gap — {} (rotor held eccentric)", r.machine.name),
+                    &mag,
+                    &q,
+                    th,
+                    notes,
+                );
+                crate::plot::save(path, &fig)?;
+            }
+            if a.m.csv {
+                let rows: Vec<Vec<String>> = poles
+                    .iter()
+                    .enumerate()
+                    .map(|(j, f)| {
+                        vec![
+                            j.to_string(),
+                            num(f.angle.to_degrees()),
+                            num(f.fx),
+                            num(f.fy),
+                            num(f.radial),
+                        ]
+                    })
+                    .collect();
+                print_csv(
+                    &["pole [-]", "angle [deg]", "Fx [N]", "Fy [N]", "radial [N]"].map(String::from),
+                    &rows,
+                );
+            } else if a.m.json {
                 let per_pole: Vec<serde_json::Value> = poles
                     .iter()
                     .enumerate()
@@ -53,7 +92,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                     .collect();
                 print_json(&serde_json::json!({
                     "machine": r.machine.name,
-                    "model": mag.model(),
+                    "model": r.machine.model.id(),
+                    "magnetic_model": mag.model(),
                     "eps": a.eps, "angle_deg": a.angle, "rotor_angle_deg": a.rotor_angle,
                     "excitation": e,
                     "eccentricity_m": a.eps * d0,
