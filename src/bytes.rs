@@ -106,6 +106,9 @@ pub struct Reader<'a> {
     at: usize,
 }
 
+/// A section of a [`Reader::sections`] list: its tag and its body.
+pub type Section<'a> = ([u8; 4], &'a [u8]);
+
 impl<'a> Reader<'a> {
     pub fn new(bytes: &'a [u8]) -> Self {
         Reader { bytes, at: 0 }
@@ -157,8 +160,8 @@ impl<'a> Reader<'a> {
     }
     /// The rest of the bytes as sections written by [`Writer::section`]: (tag, body) in order.
     /// A tag given twice, or a length beyond the bytes, is refused.
-    pub fn sections(&mut self) -> Result<Vec<([u8; 4], &'a [u8])>, BytesError> {
-        let mut out: Vec<([u8; 4], &'a [u8])> = Vec::new();
+    pub fn sections(&mut self) -> Result<Vec<Section<'a>>, BytesError> {
+        let mut out: Vec<Section<'a>> = Vec::new();
         while self.at < self.bytes.len() {
             let tag: [u8; 4] = self.take(4)?.try_into().map_err(|_| BytesError::Length)?;
             let n = self.len(1)?;

@@ -6,6 +6,9 @@
 //! bound on the calls is only a hang detector (10 s, against the hours of the defect), not a
 //! timing.
 
+// The unsafe blocks are calls of the exported C ABI with arguments the test owns.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
 mod common;
 
 use common::*;

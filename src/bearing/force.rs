@@ -160,7 +160,6 @@ impl JournalForce for TiltingPadForce {
         h.u64(u64::from(self.secant_damping));
     }
 
-
     fn evaluate(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
         let ev = Vector2::new(e[0], e[1]);
         let vv = Vector2::new(v[0], v[1]);

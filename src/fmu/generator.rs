@@ -214,6 +214,54 @@ impl GeneratorModel {
     pub fn simulation(&self) -> Option<&dyn MachineSim> {
         self.sim.as_deref()
     }
+
+    /// The `VALS` section of a serialized state into `next` (values and which were set); the
+    /// phase and the start time it gives.
+    fn load_values(&self, next: &mut Self, bytes: &[u8]) -> Result<(Phase, f64), ModelError> {
+        let bad = |e: crate::bytes::BytesError| ModelError::err(format!("serialized FMU state: {e}"));
+        let mut r = Reader::new(bytes);
+        let phase = match r.u64().map_err(bad)? {
+            0 => Phase::Configuring,
+            1 => Phase::Initializing,
+            2 => Phase::Running,
+            p => return Err(ModelError::err(format!("serialized FMU state: invalid phase {p}"))),
+        };
+        let start_time = r.f64().map_err(bad)?;
+        if !start_time.is_finite() {
+            return Err(ModelError::err("serialized FMU state: the start time is not finite"));
+        }
+        let n = r.u64().map_err(bad)?;
+        if n != self.values.len() as u64 {
+            return Err(ModelError::err(format!(
+                "serialized FMU state has {n} variables, this FMU {}",
+                self.values.len()
+            )));
+        }
+        for i in 0..self.values.len() {
+            let e = r.bool().map_err(bad)?;
+            let tag = r.bytes(1).map_err(bad)?[0];
+            let v = match tag {
+                t if t == BaseType::Real.tag() => Value::Real(r.f64().map_err(bad)?),
+                t if t == BaseType::Integer.tag() => Value::Integer(r.i32().map_err(bad)?),
+                t if t == BaseType::Boolean.tag() => Value::Boolean(r.bool().map_err(bad)?),
+                t if t == BaseType::String.tag() => Value::String(r.str().map_err(bad)?),
+                _ => return Err(ModelError::err("serialized FMU state: invalid value tag")),
+            };
+            if std::mem::discriminant(&v) != std::mem::discriminant(&self.values[i]) {
+                return Err(ModelError::err("serialized FMU state: value type mismatch"));
+            }
+            // Only parameters are "explicit" (set by the host); outputs are never values.
+            if e && !matches!(self.roles[i], Role::Param(_)) {
+                return Err(ModelError::err(
+                    "serialized FMU state: a variable that is not a parameter is marked as set",
+                ));
+            }
+            next.values[i] = v;
+            next.explicit[i] = e;
+        }
+        r.finish().map_err(bad)?;
+        Ok((phase, start_time))
+    }
 }
 
 impl FmuModel for GeneratorModel {
@@ -374,53 +422,13 @@ impl FmuModel for GeneratorModel {
             })
         };
         let mut next = self.clone();
-        // the FMU's variables
-        let mut r = Reader::new(need(SECTION_VALUES)?);
-        let phase = match r.u64().map_err(bad)? {
-            0 => Phase::Configuring,
-            1 => Phase::Initializing,
-            2 => Phase::Running,
-            p => return Err(ModelError::err(format!("serialized FMU state: invalid phase {p}"))),
-        };
-        let start_time = r.f64().map_err(bad)?;
-        if !start_time.is_finite() {
-            return Err(ModelError::err("serialized FMU state: the start time is not finite"));
-        }
-        let n = r.u64().map_err(bad)?;
-        if n != self.values.len() as u64 {
-            return Err(ModelError::err(format!(
-                "serialized FMU state has {n} variables, this FMU {}",
-                self.values.len()
-            )));
-        }
-        for i in 0..self.values.len() {
-            let e = r.bool().map_err(bad)?;
-            let tag = r.bytes(1).map_err(bad)?[0];
-            let v = match tag {
-                t if t == BaseType::Real.tag() => Value::Real(r.f64().map_err(bad)?),
-                t if t == BaseType::Integer.tag() => Value::Integer(r.i32().map_err(bad)?),
-                t if t == BaseType::Boolean.tag() => Value::Boolean(r.bool().map_err(bad)?),
-                t if t == BaseType::String.tag() => Value::String(r.str().map_err(bad)?),
-                _ => return Err(ModelError::err("serialized FMU state: invalid value tag")),
-            };
-            if std::mem::discriminant(&v) != std::mem::discriminant(&self.values[i]) {
-                return Err(ModelError::err("serialized FMU state: value type mismatch"));
-            }
-            // Only parameters are "explicit" (set by the host); outputs are never values.
-            if e && !matches!(self.roles[i], Role::Param(_)) {
-                return Err(ModelError::err(
-                    "serialized FMU state: a variable that is not a parameter is marked as set",
-                ));
-            }
-            next.values[i] = v;
-            next.explicit[i] = e;
-        }
-        r.finish().map_err(bad)?;
+        let (phase, start_time) = self.load_values(&mut next, need(SECTION_VALUES)?)?;
         next.phase = phase;
         next.start_time = start_time;
         // the machine as it was resolved when the state was saved (never re-read from its file)
         let mut r = Reader::new(need(SECTION_MACHINE)?);
-        next.machine = Machine::load_bytes(&mut r).map_err(|e| ModelError::err(format!("serialized FMU state: machine: {e}")))?;
+        next.machine =
+            Machine::load_bytes(&mut r).map_err(|e| ModelError::err(format!("serialized FMU state: machine: {e}")))?;
         r.finish().map_err(bad)?;
         // the simulation: the same machine and parameters give the same laws; the current
         // simulation is reused when it was built from them (no bearing maps rebuilt)
@@ -457,8 +465,9 @@ impl FmuModel for GeneratorModel {
                 s.load(&mut r)
                     .map_err(|e| ModelError::err(format!("serialized FMU state: simulation: {e}")))?;
                 r.finish().map_err(bad)?;
-                s.check_state()
-                    .map_err(|e| ModelError::err(format!("serialized FMU state is not a valid state of the machine: {e}")))?;
+                s.check_state().map_err(|e| {
+                    ModelError::err(format!("serialized FMU state is not a valid state of the machine: {e}"))
+                })?;
                 let outputs = s.outputs();
                 if let Some(o) = OUTPUTS.iter().find(|o| !(o.get)(&outputs).is_finite()) {
                     return Err(ModelError::err(format!(

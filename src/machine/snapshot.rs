@@ -200,7 +200,8 @@ impl Machine {
     pub fn load_bytes(r: &mut Reader) -> Result<Machine, SnapshotError> {
         let name = r.str()?;
         let id = r.str()?;
-        let model = ModelKind::from_id(&id).ok_or_else(|| SnapshotError::Invalid(format!("unknown model kind '{}'", crate::userfile::clip(&id))))?;
+        let model = ModelKind::from_id(&id)
+            .ok_or_else(|| SnapshotError::Invalid(format!("unknown model kind '{}'", crate::userfile::clip(&id))))?;
         let source = r.str()?;
         let description = r.str()?;
         let specs = model.specs();
@@ -223,12 +224,7 @@ impl Machine {
             let k = r.str()?;
             assumptions.insert(k, r.str()?);
         }
-        let [ru, rl, su, sl] = [
-            load_profile(r)?,
-            load_profile(r)?,
-            load_profile(r)?,
-            load_profile(r)?,
-        ];
+        let [ru, rl, su, sl] = [load_profile(r)?, load_profile(r)?, load_profile(r)?, load_profile(r)?];
         let mut weights = [[0.0; 2]; 2];
         for x in weights.iter_mut().flatten() {
             *x = r.f64()?;
@@ -265,7 +261,9 @@ mod tests {
             .collect();
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
         machines.push(Machine::load(dir.join("machine_all_features.toml").to_str().unwrap(), None).unwrap());
-        assert!(machines.iter().any(|m| m.bearing_coefficients.iter().any(Option::is_some)));
+        assert!(machines
+            .iter()
+            .any(|m| m.bearing_coefficients.iter().any(Option::is_some)));
         assert!(machines.iter().any(|m| !m.shapes.is_zero()));
         for m in machines {
             let mut w = Writer::default();

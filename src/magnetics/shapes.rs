@@ -273,11 +273,11 @@ impl ShapeSet {
     /// A set with explicit weights (the inverse of [`ShapeSet::weights`], for restoring a
     /// saved set); `None` unless every weight is finite.
     pub fn with_weights(rotor: EdgePair, stator: EdgePair, weights: [[f64; 2]; 2]) -> Option<Self> {
-        weights.iter().flatten().all(|w| w.is_finite()).then_some(ShapeSet {
-            rotor,
-            stator,
-            weights,
-        })
+        weights
+            .iter()
+            .flatten()
+            .all(|w| w.is_finite())
+            .then_some(ShapeSet { rotor, stator, weights })
     }
 
     /// Same data, applied as `case` and scaled by `scale`.

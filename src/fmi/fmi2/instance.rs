@@ -230,9 +230,7 @@ fn err<T>(msg: impl Into<String>) -> Result<T, FmiError> {
 /// reported (a Discard of the start's solve included), with the model's reason.
 fn init_error(e: ModelError) -> FmiError {
     match e {
-        ModelError::Discard { message, .. } => {
-            FmiError::Invalid(format!("initialization failed: {message}"))
-        }
+        ModelError::Discard { message, .. } => FmiError::Invalid(format!("initialization failed: {message}")),
         ModelError::Error(m) => FmiError::Invalid(m),
     }
 }
@@ -415,7 +413,9 @@ impl Instance {
         self.check_state("fmi2EnterInitializationMode", mask::ENTER_INIT)?;
         let (start, stop, tol) = (self.exp.start_time, self.exp.stop_time, self.exp.tolerance);
         let mut log = ModelLog(&self.log);
-        self.model.enter_initialization(start, stop, tol, &mut log).map_err(init_error)?;
+        self.model
+            .enter_initialization(start, stop, tol, &mut log)
+            .map_err(init_error)?;
         self.exp.state = FmiState::InitializationMode;
         Ok(Status::Ok)
     }
@@ -529,7 +529,10 @@ impl Instance {
             .ok_or_else(|| FmiError::invalid("serialized FMU state has an invalid step status"))?;
         let mut model = self.model.clone_box();
         model.load_state(payload)?;
-        let running = matches!(state, FmiState::StepComplete | FmiState::StepFailed | FmiState::StepCanceled | FmiState::Terminated);
+        let running = matches!(
+            state,
+            FmiState::StepComplete | FmiState::StepFailed | FmiState::StepCanceled | FmiState::Terminated
+        );
         crate::fmi::access::check_restored(&self.prepared.desc, &mut *model, running, e.last_successful_time)?;
         Ok(Box::new(Snapshot {
             magic: STATE_MAGIC,

@@ -218,9 +218,7 @@ fn err<T>(msg: impl Into<String>) -> Result<T, FmiError> {
 /// reported (a Discard of the start's solve included), with the model's reason.
 fn init_error(e: ModelError) -> FmiError {
     match e {
-        ModelError::Discard { message, .. } => {
-            FmiError::Invalid(format!("initialization failed: {message}"))
-        }
+        ModelError::Discard { message, .. } => FmiError::Invalid(format!("initialization failed: {message}")),
         ModelError::Error(m) => FmiError::Invalid(m),
     }
 }
@@ -523,7 +521,9 @@ impl Instance {
             }
         }
         let mut log = ModelLog(&self.log);
-        self.model.enter_initialization(start, stop, tolerance, &mut log).map_err(init_error)?;
+        self.model
+            .enter_initialization(start, stop, tolerance, &mut log)
+            .map_err(init_error)?;
         self.exp.start_time = start;
         self.exp.stop_time = stop;
         self.exp.tolerance = tolerance;
