@@ -1103,6 +1103,8 @@ fn random_fmi2_call_sequences_follow_the_state_machine() {
     // the sequences reach the running states: steps that succeed, states restored, states
     // carried to another instance, terminations
     if cases >= 1000 {
+        // (with 10 000 sequences each of these is seen 300 times or more)
+        let least = cases as usize / 100;
         for (op, st) in [
             ("DoStep", FMI2_OK),
             ("SetState", FMI2_OK),
@@ -1110,7 +1112,7 @@ fn random_fmi2_call_sequences_follow_the_state_machine() {
             ("Terminate", FMI2_OK),
             ("Get", FMI2_OK),
         ] {
-            assert!(count(op, st) > 50, "only {} {op} with status {st}", count(op, st));
+            assert!(count(op, st) >= least, "only {} {op} with status {st}", count(op, st));
         }
     }
 }
