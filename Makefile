@@ -4,8 +4,12 @@
 #   make fmu-win64    -> the same FMUs with binaries/win64 added (cross-built in a Debian root)
 #   make release-all  -> every FMU with every platform, and their sizes
 #   make demo         -> out/demo.csv, out/demo.png (default machine simulated with fmpy)
-#   make test         -> Rust tests, C ABI signature test, Python tests (fmpy, libcosim),
-#                        old-distribution test (test-portability), Windows test under Wine (test-win64)
+#   make test         -> Rust tests (property-based FMI sequences and the 60 s soak included), C ABI
+#                        signature test, valgrind memcheck of every FMU (test-memcheck), Python
+#                        tests (fmpy, libcosim), old-distribution test (test-portability), Windows
+#                        test under Wine (test-win64)
+#   make soak         -> 1 h of simulated time of every preset with random inputs and rollbacks
+#   make fuzz         -> every cargo-fuzz target for FUZZ_SECONDS (nightly toolchain, cargo-fuzz)
 # Only the Rust toolchain and Python 3 are needed; Python packages go to .venv (pinned), the zig
 # linker, cargo-zigbuild and the Debian roots to $(HG_CACHE) (outside the clone, pinned versions).
 PYTHON ?= python3
@@ -18,7 +22,7 @@ CLI    := target/release/hydrogenerator
 
 .PHONY: all fmu demo test test-rust test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
-  zig-toolchain portability-harness
+  zig-toolchain portability-harness test-memcheck soak fuzz
 
 all: fmu
 
@@ -151,7 +155,7 @@ demo: fmu demo-venv
 # then used by test-c, test-python and test-win64).
 WIN64_AUTO = $(shell tools/root.sh check >/dev/null 2>&1 && echo 1)
 test: WIN64 = $(WIN64_AUTO)
-test: test-rust test-c test-python test-portability test-win64
+test: test-rust test-c test-memcheck test-python test-portability test-win64
 
 test-rust:
 	$(CARGO) test --release --locked
@@ -182,6 +186,29 @@ test-c: fmu venv
 	  "$$(sed -n 's/.*instantiationToken="\([^"]*\)".*/\1/p' target/fmu/HydroGenerator-fmi3/modelDescription.xml)" \
 	  200 1000
 
+
+# The unload-leak harness (also run by test-memcheck under valgrind).
+target/c-test/fmi_unload_leak: tests/c/fmi_unload_leak.c | venv
+	mkdir -p target/c-test
+	gcc -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -Werror -I $(FMI_HEADERS) tests/c/fmi_unload_leak.c -o $@ -ldl
+
+# Valgrind memcheck of a short life cycle of every FMU (FMI 2.0 life cycle, FMI 2.0 and 3.0
+# instantiate/free/unload cycles): no leak, no invalid access, no uninitialised value beyond
+# the explained entries of tools/valgrind.supp. Valgrind is installed with apt-get where
+# possible, else the check is skipped with a message (tools/memcheck.sh). ~2 min.
+test-memcheck: fmu portability-harness target/c-test/fmi_unload_leak
+	tools/memcheck.sh $(HARNESS) target/c-test/fmi_unload_leak target/fmu/HydroGenerator $(addprefix target/fmu/,$(PARTNERS))
+
+# 1 h of simulated time per preset at 10 ms with random bounded inputs, bit-exact rollbacks
+# every 100 steps, RSS sampled (tests/soak.rs; `make test` runs 60 s of it). ~1.5 h on 2 cores.
+SOAK_SECONDS ?= 3600
+soak:
+	HG_SOAK_SECONDS=$(SOAK_SECONDS) $(CARGO) test --release --locked --test soak -- --nocapture --test-threads 1
+
+# Fuzzing (cargo-fuzz, libFuzzer, nightly): each target of fuzz/ for FUZZ_SECONDS (default
+# 300 s); says so and fails where no nightly toolchain or cargo-fuzz can be had (tools/fuzz.sh).
+fuzz:
+	tools/fuzz.sh
 
 test-python: fmu release venv
 	$(VPY) -m pytest -q python/tests

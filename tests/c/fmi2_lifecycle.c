@@ -561,5 +561,6 @@ int main(int argc, char **argv) {
     CHECK(cycled == cycles, "load/instantiate/step/free/unload cycles: %d of %d", cycled, cycles);
     printf("load/free cycles: %d\n", cycled);
     printf("lifecycle %s: %d checks, %d failed\n", failures ? "FAILED" : "OK", checks, failures);
+    for (size_t i = 0; i < ncases; i++) free(cases[i].rec); /* (a clean exit under valgrind) */
     return failures ? 1 : 0;
 }
