@@ -7,8 +7,12 @@
 #                        CLI's pictures out/*.svg, *.png (make demo-plots alone: no FMU, no Python)
 #   make bench        -> target/bench/report.md and .json (speed, side by side; not a test)
 #   make readme-img   -> docs/img/*.svg, the README's pictures
-#   make test         -> Rust tests, C ABI signature test, Python tests (fmpy, libcosim),
-#                        old-distribution test (test-portability), Windows test under Wine (test-win64)
+#   make test         -> Rust tests (property-based FMI sequences and the 60 s soak included), C ABI
+#                        signature test, valgrind memcheck of every FMU (test-memcheck), Python
+#                        tests (fmpy, libcosim), old-distribution test (test-portability), Windows
+#                        test under Wine (test-win64)
+#   make soak         -> 1 h of simulated time of every preset with random inputs and rollbacks
+#   make fuzz         -> every cargo-fuzz target for FUZZ_SECONDS (nightly toolchain, cargo-fuzz)
 # Only the Rust toolchain and Python 3 are needed; Python packages go to .venv (pinned), the zig
 # linker, cargo-zigbuild and the Debian roots to $(HG_CACHE) (outside the clone, pinned versions).
 PYTHON ?= python3
@@ -21,7 +25,7 @@ CLI    := target/release/hydrogenerator
 
 .PHONY: all fmu demo demo-plots readme-img test test-lint test-rust browser test-c test-python venv demo-venv model-description bench study \
   study-monte-carlo clean fmu-win64 fmu-debug release-all test-portability test-win64 linux-lib win64-lib \
-  zig-toolchain portability-harness
+  zig-toolchain portability-harness test-memcheck soak fuzz
 
 all: fmu
 
@@ -191,7 +195,7 @@ readme-img: release
 # then used by test-c, test-python and test-win64).
 WIN64_AUTO = $(shell tools/root.sh check >/dev/null 2>&1 && echo 1)
 test: WIN64 = $(WIN64_AUTO)
-test: test-lint test-rust test-c test-python test-portability test-win64
+test: test-lint test-rust test-c test-memcheck test-python test-portability test-win64
 
 # Headless Chromium for the documentation-page test (tests/documentation_page.rs): Debian's
 # chromium-headless-shell, installed with apt-get where it is missing and we are root; the test
@@ -237,6 +241,29 @@ test-c: fmu venv
 	  "$$(sed -n 's/.*instantiationToken="\([^"]*\)".*/\1/p' target/fmu/HydroGenerator-fmi3/modelDescription.xml)" \
 	  200 1000
 
+
+# The unload-leak harness (also run by test-memcheck under valgrind).
+target/c-test/fmi_unload_leak: tests/c/fmi_unload_leak.c | venv
+	mkdir -p target/c-test
+	gcc -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -Werror -I $(FMI_HEADERS) tests/c/fmi_unload_leak.c -o $@ -ldl
+
+# Valgrind memcheck of a short life cycle of every FMU (FMI 2.0 life cycle, FMI 2.0 and 3.0
+# instantiate/free/unload cycles): no leak, no invalid access, no uninitialised value beyond
+# the explained entries of tools/valgrind.supp. Valgrind is installed with apt-get where
+# possible, else the check is skipped with a message (tools/memcheck.sh). ~2 min.
+test-memcheck: fmu portability-harness target/c-test/fmi_unload_leak
+	tools/memcheck.sh $(HARNESS) target/c-test/fmi_unload_leak target/fmu/HydroGenerator $(addprefix target/fmu/,$(PARTNERS))
+
+# 1 h of simulated time per preset at 10 ms with random bounded inputs, bit-exact rollbacks
+# every 100 steps, RSS sampled (tests/soak.rs; `make test` runs 60 s of it). ~1.5 h on 2 cores.
+SOAK_SECONDS ?= 3600
+soak:
+	HG_SOAK_SECONDS=$(SOAK_SECONDS) $(CARGO) test --release --locked --test soak -- --nocapture --test-threads 1
+
+# Fuzzing (cargo-fuzz, libFuzzer, nightly): each target of fuzz/ for FUZZ_SECONDS (default
+# 300 s); says so and fails where no nightly toolchain or cargo-fuzz can be had (tools/fuzz.sh).
+fuzz:
+	tools/fuzz.sh
 
 test-python: fmu release venv
 	$(VPY) -m pytest -q python/tests

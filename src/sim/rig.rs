@@ -356,4 +356,13 @@ impl MachineSim for RigSim {
             self.forces.pad_forces(i, &self.state().q, out);
         }
     }
+
+    fn check_state(&mut self) -> Result<(), String> {
+        let s = self.int.state.clone();
+        self.admissible(&s)
+    }
+
+    fn laws_fingerprint(&self) -> u64 {
+        super::bearings_fingerprint(self.forces.bearings.iter().map(|b| &*b.law))
+    }
 }
