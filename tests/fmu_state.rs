@@ -1,4 +1,4 @@
-//! The serialized FMU state (format 4): self-contained, validated after the checksum,
+//! The serialized FMU state (format 5): self-contained, validated after the checksum,
 //! bit-exact when restored by the same instance (current simulation reused) or by a fresh one
 //! (simulation rebuilt from the state's own machine), refused when it is of an older format.
 // The unsafe blocks are calls of the exported C ABI with arguments the test owns.
@@ -149,7 +149,7 @@ fn a_state_of_an_older_format_is_refused_with_the_reason() {
     let old = state_bytes::frame(&guid().into_string().unwrap(), &b);
     assert_eq!(restore(&f, &old), FMI2_ERROR);
     let e = f.log.errors().pop().unwrap();
-    assert!(e.contains("format 3") && e.contains("format 4"), "{e}");
+    assert!(e.contains("format 3") && e.contains("format 5"), "{e}");
 }
 
 /// The experiment of issue 15: change one 8-byte word of a state anywhere after the frame's

@@ -9,9 +9,6 @@
 // deliberately invalid ones the FMU must refuse; they are not annotated one by one.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
-// The unsafe blocks are calls of the exported C ABI with arguments the test owns.
-#![allow(clippy::undocumented_unsafe_blocks)]
-
 mod common;
 
 use common::*;
