@@ -100,7 +100,7 @@ win64-lib: venv
 # copy of the same shared library under its own model identifier; the GUID selects the model.
 # FMI 2.0 platform directories: linux64, win64; the FMI 3.0 archives (*-fmi3.fmu) take the same
 # library under x86_64-linux and x86_64-windows: `fmu/package.py DIR OUT $(FMI3_BINARIES)`.
-PARTNERS := HydroTurbine HydroGovernor PowerGrid
+PARTNERS := HydroTurbine HydroGovernor PowerGrid HydroExciter
 FMI2_BINARIES = --binary linux64=$(SO_FMU) $(if $(WIN64),--binary win64=$(DLL_FMU))
 FMI3_BINARIES = --binary x86_64-linux=$(SO_FMU) $(if $(WIN64),--binary x86_64-windows=$(DLL_FMU))
 

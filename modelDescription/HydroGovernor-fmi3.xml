@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroGovernor" instantiationToken="{fc06a520-f296-10c6-9473-f06523ecc3d5}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroGovernor" instantiationToken="{ddfe754e-d444-3b70-3162-0aaa067bd995}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroGovernor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -46,6 +46,7 @@
     <Float64 name="governor.G_max" valueReference="12" description="Largest gate opening [pu]." causality="parameter" variability="fixed" unit="1" min="0.0" max="1.5" start="1.0"/>
     <Float64 name="governor.G_min" valueReference="13" description="Smallest gate opening [pu]." causality="parameter" variability="fixed" unit="1" min="0.0" max="1.5" start="0.0"/>
     <Float64 name="solver.max_step" valueReference="14" description="Largest internal RK4 step; communication steps are split into equal sub-steps no longer than this." causality="parameter" variability="fixed" unit="s" min="1e-6" max="1.0" start="0.001"/>
+    <Boolean name="solver.extrapolate_inputs" valueReference="15" description="Follow the real inputs over a communication step with the secant of their last two communication points (a ramp instead of a zero-order hold; steps are held, solver::extrapolation); input derivatives set by the master (fmi2SetRealInputDerivatives) take precedence. false: hold every input over the step." causality="parameter" variability="fixed" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>

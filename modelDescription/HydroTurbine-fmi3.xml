@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroTurbine" instantiationToken="{e8c08d87-42b8-211e-d88b-e435341b42dd}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroTurbine" instantiationToken="{dada7d51-2cc5-9976-1c75-8b4df9d24c76}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroTurbine" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -56,6 +56,7 @@
     <Float64 name="turbine.T_e" valueReference="15" description="Wave travel time L/a of the penstock (elastic model)." causality="parameter" variability="fixed" unit="s" min="0.01" max="10.0" start="0.5"/>
     <Int64 name="turbine.sections" valueReference="16" description="Number of lumped penstock sections (elastic model)." causality="parameter" variability="fixed" min="2" max="200" start="20"/>
     <Float64 name="solver.max_step" valueReference="17" description="Largest internal RK4 step; communication steps are split into equal sub-steps no longer than this." causality="parameter" variability="fixed" unit="s" min="1e-6" max="1.0" start="0.001"/>
+    <Boolean name="solver.extrapolate_inputs" valueReference="18" description="Follow the real inputs over a communication step with the secant of their last two communication points (a ramp instead of a zero-order hold; steps are held, solver::extrapolation); input derivatives set by the master (fmi2SetRealInputDerivatives) take precedence. false: hold every input over the step." causality="parameter" variability="fixed" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>

@@ -93,3 +93,8 @@ pub const PARSER_MESSAGE_CHARS: usize = 240;
 /// (`electrical::steady`): the bracket (< 2π wide) is halved until adjacent doubles or this
 /// many steps (2⁻¹⁰⁰ of the bracket is far below one ulp).
 pub const ELECTRICAL_START_BISECTION_STEPS: usize = 100;
+
+/// Passes of the study's balanced start (`study::frequency_regulation::Plant::new`): the
+/// turbine torque for P_el = P_0 is found by a fixed-point iteration on the stator loss, which
+/// contracts by the loss's share of the power (below 1 %) per pass, so a handful reach 1e-12.
+pub const STUDY_START_ITERATIONS: usize = 8;

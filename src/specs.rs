@@ -127,8 +127,14 @@ pub const INIT_SPEED: ParamSpec = ParamSpec::real(
     "Initial rotor speed when the breaker is open at initialisation (0: standstill). With the breaker closed the machine starts synchronised at its operating point (speed 4*pi*f_grid/n); the tilting_pad_rig turns at its imposed rig.speed.",
 );
 
+pub const EXTRAPOLATE_INPUTS: ParamSpec = ParamSpec::boolean(
+    "solver.extrapolate_inputs",
+    true,
+    "Follow the real inputs over a communication step with the secant of their last two communication points (a ramp instead of a zero-order hold; steps are held, solver::extrapolation); input derivatives set by the master (fmi2SetRealInputDerivatives) take precedence. false: hold every input over the step.",
+);
+
 /// The solver and start settings of every machine.
-pub const SOLVER: &[ParamSpec] = &[MAX_STEP, RHO_INF, STEADY_START, INIT_SPEED];
+pub const SOLVER: &[ParamSpec] = &[MAX_STEP, RHO_INF, STEADY_START, INIT_SPEED, EXTRAPOLATE_INPUTS];
 
 /// Total length of the tables.
 pub const fn total(parts: &[&[ParamSpec]]) -> usize {

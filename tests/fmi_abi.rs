@@ -544,7 +544,15 @@ fn unsupported_functions_refuse_cleanly() {
     let v = 0.0;
     let mut out = 0.0;
     unsafe {
-        assert_eq!(fmi2SetRealInputDerivatives(f.c, &r, 1, &order, &v), FMI2_ERROR);
+        // input derivatives are supported (canInterpolateInputs): order 1 of a real input is
+        // taken; order 0 and outputs are refused with a reason
+        assert_eq!(fmi2SetRealInputDerivatives(f.c, &r, 1, &order, &v), FMI2_OK);
+        let zero = 0;
+        assert_eq!(fmi2SetRealInputDerivatives(f.c, &r, 1, &zero, &v), FMI2_ERROR);
+        fmi2Reset(f.c);
+        f.init();
+        let out_vr = vr("P_el");
+        assert_eq!(fmi2SetRealInputDerivatives(f.c, &out_vr, 1, &order, &v), FMI2_ERROR);
         fmi2Reset(f.c);
         f.init();
         assert_eq!(fmi2GetRealOutputDerivatives(f.c, &r, 1, &order, &mut out), FMI2_ERROR);
@@ -574,13 +582,28 @@ fn speed_inputs_and_outputs_through_the_abi() {
     // T_hyd (Real) and breaker (Boolean) inputs; speed, angle, load_angle, T_el, P_el outputs
     // of the default (flexible-rim) machine: synchronised start at the operating point, then a
     // load rejection.
+    // Under Paper B's law (electrical.model = 0) P_el = T_el Ω; under the default salient-pole
+    // model P_el is the terminal power, T_el Ω less the stator loss r_a I_t² (small).
+    for model in [0, 1] {
+        speed_io(model);
+    }
+}
+
+fn speed_io(model: i32) {
     let f = Fmu::new("speed");
+    assert_eq!(f.set_int("electrical.model", model), FMI2_OK);
     assert_eq!(f.set_real("T_hyd", 2e6), FMI2_OK);
     f.init();
     let grid = 4.0 * std::f64::consts::PI * 50.0 / 52.0;
     assert!((f.get_real("T_el") - 2e6).abs() < 1e-6 * 2e6);
     assert!((f.get_real("speed") - grid).abs() < 1e-12 * grid);
-    assert!((f.get_real("P_el") - 2e6 * grid).abs() < 1e-6 * 2e6 * grid);
+    let air_gap = 2e6 * grid;
+    if model == 0 {
+        assert!((f.get_real("P_el") - air_gap).abs() < 1e-6 * air_gap);
+    } else {
+        let p = f.get_real("P_el");
+        assert!(p < air_gap && p > 0.999 * air_gap, "{p} vs {air_gap}");
+    }
     assert!(f.get_real("load_angle") > 0.0);
     let mut t = 0.0;
     for _ in 0..5 {

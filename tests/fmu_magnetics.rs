@@ -21,12 +21,15 @@ fn run(model: i32, b0: f64) -> (f64, f64) {
     let f = Fmu::new("magnetics");
     assert_eq!(f.set_string("machine", "krangfors_g2_shapes"), FMI2_OK);
     assert_eq!(f.set_int("magnetic.model", model), FMI2_OK);
+    // Paper B's tangential law: the rotor turns at ω t and the field is the excitation's
+    assert_eq!(f.set_int("electrical.model", 0), FMI2_OK);
     assert_eq!(f.set_real("magnetic.flux_density", b0), FMI2_OK);
     assert_eq!(f.set_int("magnetic.points_per_pole", 8), FMI2_OK);
     f.init();
     let m = Machine::load("krangfors_g2_shapes", None).unwrap();
     let mut v = m.effective_values();
     v.set("magnetic.model", model as f64);
+    v.set("electrical.model", 0.0);
     v.set("magnetic.flux_density", b0);
     v.set("magnetic.points_per_pole", 8.0);
     let p = Rigid4DofParams::from_values(&v).unwrap();

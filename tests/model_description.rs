@@ -261,7 +261,14 @@ fn check_against_runtime(md: &ModelDescription, xml: &str) {
         .map(|(i, _)| i + 1)
         .collect();
     assert_eq!(idx("Outputs"), outputs);
-    assert_eq!(idx("InitialUnknowns"), outputs);
+    // InitialUnknowns: the outputs and the calculated parameters (FMI 2.0 section 2.2.8)
+    let initial: Vec<usize> = fmi2
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(idx("InitialUnknowns"), initial);
     let de = els.iter().find(|(n, _)| n == "DefaultExperiment").unwrap();
     assert!(de.1.contains_key("stepSize") && de.1.contains_key("stopTime"));
 }

@@ -22,9 +22,10 @@ fn preset(name: &str) -> &'static str {
         .1
 }
 
-/// Machine from the prototype text plus `extra`, and its values with `set` applied.
+/// Machine from the Paper B prototype text (`paper_b`: the prototype rotor with Paper B's
+/// tangential law) plus `extra`, and its values with `set` applied.
 fn machine(extra: &str, set: &[(&str, f64)]) -> (Machine, ParamValues) {
-    let m = Machine::parse(&format!("{}\n{extra}\n", preset("prototype")), "test.toml").unwrap();
+    let m = Machine::parse(&format!("{}\n{extra}\n", preset("paper_b")), "test.toml").unwrap();
     let mut v = m.effective_values();
     for s in sim::common_specs() {
         v.0.entry(s.name.to_string()).or_insert(s.default);
@@ -44,6 +45,7 @@ const ON: Inputs = Inputs {
     excitation: 1.0,
     t_hyd: 0.0,
     breaker: true,
+    ..Inputs::DEFAULT
 };
 
 #[test]
@@ -746,11 +748,7 @@ fn maxwell_law_at_the_synchronous_start_gives_t_el_equal_to_t_hyd() {
         );
         assert!(s.initialize(0.0, &inputs).unwrap().is_empty());
         let sm = s.speed_model().clone();
-        let d = hydrogenerator::mechanics::rim::speed::Drive {
-            omega_s: s.model.p.speed(50.0),
-            t_hyd: T0,
-            breaker: true,
-        };
+        let d = hydrogenerator::mechanics::rim::speed::Drive::law(s.model.p.speed(50.0), T0, true);
         // the static synchronous state: the mean of the periodic start over a revolution
         let m = 64;
         let (mut q0, mut v0) = (DVector::zeros(sm.ndof()), DVector::zeros(sm.ndof()));

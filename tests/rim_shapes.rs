@@ -38,6 +38,7 @@ const ON: Inputs = Inputs {
     excitation: 1.0,
     t_hyd: 0.0,
     breaker: true,
+    ..Inputs::DEFAULT
 };
 
 #[test]

@@ -10,6 +10,13 @@ fn steady_frequency_deviation_and_synchronism_after_a_load_step() {
     // the steady state does not depend on the integrator: coarse steps keep the test fast
     cfg.machine_values.set("solver.max_step", 5e-3);
     let mut plant = Plant::new(&cfg).unwrap();
+    // the stator loss on the 100 MW base at the start and the end: the turbine supplies the
+    // air-gap power T_el Ω = P_el + loss
+    let loss = |p: &Plant| {
+        let g = p.generator();
+        (g.t_el * g.speed - g.p_el) / 100e6
+    };
+    let l0 = loss(&plant);
     let h = 5e-3;
     let (mut max_lead, mut f_min) = (0.0f64, f64::INFINITY);
     let n = (150.0 / h) as usize;
@@ -20,11 +27,15 @@ fn steady_frequency_deviation_and_synchronism_after_a_load_step() {
         f_min = f_min.min(plant.signals().f);
     }
     let s = plant.signals();
+    let l1 = loss(&plant);
+    assert!(l0 > 0.0 && l1 > l0 && l1 < 2e-3, "{l0} {l1}");
     // data of the study (frequency_regulation_config): 0.1 pu load step on 100 MW
     let (dp, r, a_t, d_load, d_t, q_nl): (f64, f64, f64, f64, f64, f64) = (0.1, 0.05, 1.2, 1.0, 0.5, 0.08);
-    let g0 = 0.7 / a_t + q_nl;
+    let g0 = (0.7 + l0) / a_t + q_nl;
     // exact steady state of the nonlinear loop: gate droop Δω = −R (g − g0) and
-    // A_t (g − q_nl) − D_t g Δω = 0.7 + Δp + D Δω (unit head, no losses) — a quadratic in Δω
+    // A_t (g − q_nl) − D_t g Δω = 0.8 + D Δω + l1 (unit head, no hydraulic losses, stator
+    // loss l) — a quadratic in Δω
+    let dp = dp + l1 - l0;
     let (qa, qb, qc) = (d_t / r, -(a_t / r + d_t * g0 + d_load), -dp);
     let dw = (-qb - (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
 
@@ -43,11 +54,12 @@ fn steady_frequency_deviation_and_synchronism_after_a_load_step() {
         (measured - classic).abs() < 1e-4 * classic.abs(),
         "{measured} vs {classic}"
     );
-    // synchronised: the rotor turns with the field (slip → 0) and the load angle stayed far
-    // below the pull-out angle of the sinusoidal law (π/2 electrical)
+    // synchronised: the rotor turns with the field (slip → 0) and the load angle (with the
+    // transformer, constant field) stayed below the steady-state pull-out angle of the
+    // salient-pole machine (beyond π/2 − 0.2 for x_q < x_d)
     let omega_s = 4.0 * std::f64::consts::PI * s.f / 52.0;
     assert!((s.speed - omega_s).abs() < 1e-6 * omega_s, "slip {}", s.speed - omega_s);
-    assert!(max_lead < 0.1, "{max_lead}");
+    assert!(max_lead < 1.2, "{max_lead}");
     assert!(
         f_min < f_exact - 0.3,
         "the frequency dips well below its final value: {f_min}"
@@ -57,10 +69,12 @@ fn steady_frequency_deviation_and_synchronism_after_a_load_step() {
 #[test]
 fn monolithic_reference_converges_with_its_step() {
     // The reference (no communication delay) with the generator's internal step equal to the
-    // exchange step: halving both halves the change of the response. First order, because the
-    // generator's P_el feeds through its damper torque D (Ω − ω_s) from the grid frequency it
-    // held during the step; the finest difference bounds the reference's own discretisation
-    // error, which is the same for the co-simulations run with the same internal step.
+    // exchange step: halving both quarters the change of the response. Second order: with the
+    // salient-pole machine P_el depends on the load angle, an integral of the slip, and not on
+    // the grid frequency held over the step directly (Paper B's law with a damper fed it through
+    // D (Ω − ω_s) and was first order); the finest difference bounds the reference's own
+    // discretisation error, which is the same for the co-simulations run with the same
+    // internal step.
     let run = |h: f64| {
         let mut cfg = frequency_regulation_config();
         cfg.machine_values.set("solver.max_step", h);
@@ -84,6 +98,6 @@ fn monolithic_reference_converges_with_its_step() {
         "reference 1 ms vs 0.5 ms: {d1:.3e}, 0.5 ms vs 0.25 ms: {d2:.3e} of the dip {dip:.4} Hz (ratio {:.2})",
         d1 / d2
     );
-    assert!(d1 / d2 > 1.7 && d1 / d2 < 2.5, "{d1} {d2}");
+    assert!(d1 / d2 > 3.4 && d1 / d2 < 4.6, "{d1} {d2}");
     assert!(d2 < 2e-3, "{d2}");
 }

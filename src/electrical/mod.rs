@@ -14,7 +14,9 @@
 //! - [`jacobian`]: exact partial derivatives for a Newton iteration;
 //! - [`outputs`]: P, Q, V_t, I_t, E_fd, E_q, field current, angles, torque in N m, powers;
 //! - [`steady`]: steady synchronous start by the phasor diagram, open circuit;
-//! - [`linear`]: the machine on an infinite bus, linearised: swing frequency and damping.
+//! - [`linear`]: the machine on an infinite bus, linearised: swing frequency and damping;
+//! - [`machine`]: the model as the electrical side of a rotor (SI torque and its derivatives,
+//!   the pull factor, the start, the linearisation about an operating point).
 //!
 //! # Meanings shared with the rest of the product
 //! - `excitation` stays the relative field input: E_fd = excitation · E_fd,0 ([`field_voltage`]).
@@ -27,6 +29,7 @@
 
 pub mod jacobian;
 pub mod linear;
+pub mod machine;
 pub mod model;
 pub mod network;
 pub mod outputs;
@@ -37,6 +40,7 @@ pub mod steady;
 
 pub use jacobian::Jacobian;
 pub use linear::SwingAnalysis;
+pub use machine::{Coupling, ElectricalMachine, Linearisation, Terminal};
 pub use model::{Drive, Eval, SalientPole, State, Stator};
 pub use outputs::{ElectricalOutputs, Powers};
 pub use params::{Bases, SalientPoleParams};

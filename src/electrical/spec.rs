@@ -10,11 +10,20 @@
 
 use crate::params::ParamSpec;
 
+/// Labels of `electrical.model` (index = code).
+pub const MODELS: crate::params::EnumLabels = crate::params::EnumLabels {
+    type_name: "ElectricalModel",
+    labels: &["paper_b", "salient_pole"],
+    descriptions: &[
+        "Paper B's tangential pole force (magnetic.k_tangential, magnetic.c_tangential, magnetic.torque_law).",
+        "Two-axis salient-pole model with field and damper circuits (GENSAL / model 2.1) on electrical.x_grid.",
+    ],
+};
+
 /// `electrical.model`: which electromagnetic torque law drives the rotor.
-pub const MODEL: ParamSpec = ParamSpec::integer(
+pub const MODEL: ParamSpec = ParamSpec::enumeration(
     "electrical.model",
-    0,
-    1,
+    &MODELS,
     1,
     "Electrical machine model: 0 = paper_b (tangential pole force k_tangential/c_tangential and magnetic.torque_law, as Paper B), 1 = salient_pole (two-axis salient-pole model with field and damper circuits, GENSAL / model 2.1; the paper_b parameters are then ignored).",
 );
@@ -195,7 +204,7 @@ pub const ALL: &[ParamSpec] = &[
 
 /// Labels of `electrical.model`, index = code (for an FMI Enumeration, machine files and the
 /// CLI).
-pub const MODEL_LABELS: &[&str] = &["paper_b", "salient_pole"];
+pub const MODEL_LABELS: &[&str] = MODELS.labels;
 
 /// Labels of the enumeration-like Integer parameters of this module (index = code).
 pub fn labels(name: &str) -> Option<&'static [&'static str]> {

@@ -108,6 +108,14 @@ pub trait FmuModel: Send {
         Err(ModelError::err(format!("variable {var} is not an array of this model")))
     }
 
+    /// `fmi2SetRealInputDerivatives`: the `order`-th time derivative (≥ 1) of the real input
+    /// `var` at the current communication point, for the next communication step only (the
+    /// FMI layer has checked that `var` is a real input, `order` ≥ 1 and `value` finite).
+    fn set_input_derivative(&mut self, var: usize, order: i32, value: f64) -> Result<(), ModelError> {
+        let _ = (var, order, value);
+        Err(ModelError::err("input derivatives are not supported by this model"))
+    }
+
     /// The instance's own context (resources, name), after cloning the prototype.
     fn set_context(&mut self, args: &InstantiateArgs);
 

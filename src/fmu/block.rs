@@ -8,8 +8,9 @@ use crate::bytes::{Reader, Writer};
 use crate::fmi::description::{DefaultExperiment, ModelDescription, Start, VarBuilder, VarDef};
 use crate::fmi::model::{FmuModel, InstantiateArgs, LogSink, ModelError, ModelFactory, Value};
 use crate::params::{ParamSpec, ParamValues};
-use crate::plant::ode::{advance, BlockState};
+use crate::plant::ode::{advance_ramp, BlockState};
 use crate::plant::{resolve_params, Block};
+use crate::solver::extrapolation::Extrapolator;
 use std::marker::PhantomData;
 use std::sync::Arc;
 
@@ -22,6 +23,9 @@ pub const MAX_STEP: ParamSpec = ParamSpec::real(
     1e-3,
     "Largest internal RK4 step; communication steps are split into equal sub-steps no longer than this.",
 );
+
+/// The input extrapolation switch every block FMU has (`solver::extrapolation`).
+pub const EXTRAPOLATE: ParamSpec = crate::specs::EXTRAPOLATE_INPUTS;
 
 /// Role of each variable of a block FMU, in variable order.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,7 +47,7 @@ fn layout<B: Block>() -> Vec<(VarDef, Role)> {
         b.real_output(s.name, s.unit, s.description);
         roles.push(Role::Output(i));
     }
-    for p in info.params.iter().chain(std::iter::once(&MAX_STEP)) {
+    for p in info.params.iter().chain([&MAX_STEP, &EXTRAPOLATE]) {
         push_param(&mut b, p, p.default);
         roles.push(Role::Param(*p));
     }
@@ -76,6 +80,10 @@ pub struct BlockModel<B: Block> {
     max_step: f64,
     /// In Initialization Mode: an input change rebuilds the steady start (`plant::Block`).
     initializing: bool,
+    /// The inputs' history for their extrapolation over a step (part of the state).
+    history: Extrapolator,
+    /// Input derivatives the master set for the next step, per input.
+    derivatives: Vec<Option<f64>>,
 }
 
 impl<B: Block> BlockModel<B> {
@@ -98,7 +106,28 @@ impl<B: Block> BlockModel<B> {
             start_time: 0.0,
             max_step: MAX_STEP.default,
             initializing: false,
+            history: Self::new_history(),
+            derivatives: vec![None; B::info().inputs.len()],
         }
+    }
+
+    /// The history of the inputs, the nominal scale of each its start value (1 when 0).
+    fn new_history() -> Extrapolator {
+        Extrapolator::new(
+            B::info()
+                .inputs
+                .iter()
+                .map(|s| if s.start == 0.0 { 1.0 } else { s.start.abs() })
+                .collect(),
+        )
+    }
+
+    fn param(&self, spec: &ParamSpec) -> f64 {
+        self.values[self
+            .vars
+            .iter()
+            .position(|(v, _)| v.name == spec.name)
+            .expect("declared")]
     }
 
     fn inputs(&self) -> Vec<f64> {
@@ -115,7 +144,7 @@ impl<B: Block> BlockModel<B> {
         let mut p = ParamValues::default();
         for (i, (_, r)) in self.vars.iter().enumerate() {
             if let Role::Param(s) = r {
-                if s.name != MAX_STEP.name {
+                if s.name != MAX_STEP.name && s.name != EXTRAPOLATE.name {
                     p.set(s.name, self.values[i]);
                 }
             }
@@ -132,12 +161,10 @@ impl<B: Block> BlockModel<B> {
             return Err(ModelError::err("no finite equilibrium for the start inputs"));
         }
         self.state = BlockState { t: self.start_time, x };
-        self.max_step = self.values[self
-            .vars
-            .iter()
-            .position(|(v, _)| v.name == MAX_STEP.name)
-            .expect("declared")];
+        self.max_step = self.param(&MAX_STEP);
         self.block = Some(b);
+        self.history = Self::new_history();
+        self.derivatives = vec![None; B::info().inputs.len()];
         Ok(())
     }
 
@@ -204,13 +231,33 @@ impl<B: Block> FmuModel for BlockModel<B> {
         self.initializing = false;
         Ok(())
     }
-    fn do_step(&mut self, _time: f64, step: f64, _log: &mut dyn LogSink) -> Result<(), ModelError> {
+    fn set_input_derivative(&mut self, var: usize, order: i32, value: f64) -> Result<(), ModelError> {
+        let Role::Input(k) = self.vars[var].1 else {
+            return Err(ModelError::err(format!("variable {var} is not an input")));
+        };
+        // the first derivative drives the step's ramp; higher orders are accepted, not used
+        if order == 1 {
+            self.derivatives[k] = Some(value);
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, _log: &mut dyn LogSink) -> Result<(), ModelError> {
         let u = self.inputs();
-        let b = self.block.as_ref().ok_or_else(|| ModelError::err("not initialised"))?;
+        if self.block.is_none() {
+            return Err(ModelError::err("not initialised"));
+        }
         // the sub-step bound of every machine (limits::MAX_SUBSTEPS_PER_STEP), before any work
         crate::solver::stepper::substeps(step, self.max_step).map_err(ModelError::Error)?;
+        let auto = self.history.rates(time, &u);
+        let on = self.param(&EXTRAPOLATE) != 0.0;
+        let rates: Vec<f64> = (0..u.len())
+            .map(|k| self.derivatives[k].unwrap_or(if on { auto[k] } else { 0.0 }))
+            .collect();
+        self.derivatives.iter_mut().for_each(|d| *d = None);
+        let b = self.block.as_ref().expect("checked");
         let before = self.state.clone();
-        advance(b, &mut self.state, &u, step, self.max_step);
+        advance_ramp(b, &mut self.state, &u, &rates, step, self.max_step);
         if self.state.x.iter().any(|v| !v.is_finite()) {
             let t = before.t;
             self.state = before;
@@ -238,6 +285,11 @@ impl<B: Block> FmuModel for BlockModel<B> {
         w.bool(self.block.is_some());
         w.f64(self.state.t);
         w.f64s(&self.state.x);
+        self.history.save(&mut w);
+        for d in &self.derivatives {
+            w.bool(d.is_some());
+            w.f64(d.unwrap_or(0.0));
+        }
         w.0
     }
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
@@ -251,6 +303,17 @@ impl<B: Block> FmuModel for BlockModel<B> {
         let built = r.bool().map_err(bad)?;
         let t = r.f64().map_err(bad)?;
         let x = r.f64s().map_err(bad)?;
+        let mut history = Self::new_history();
+        history.load(&mut r).map_err(bad)?;
+        let mut derivatives = vec![None; B::info().inputs.len()];
+        for d in &mut derivatives {
+            let set = r.bool().map_err(bad)?;
+            let v = r.f64().map_err(bad)?;
+            if !v.is_finite() {
+                return Err(ModelError::err("serialized FMU state: non-finite input derivative"));
+            }
+            *d = set.then_some(v);
+        }
         r.finish().map_err(bad)?;
         let mut next = self.clone();
         next.values = values;
@@ -263,6 +326,8 @@ impl<B: Block> FmuModel for BlockModel<B> {
             }
             next.state = BlockState { t, x };
         }
+        next.history = history;
+        next.derivatives = derivatives;
         *self = next;
         Ok(())
     }

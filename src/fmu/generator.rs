@@ -11,7 +11,8 @@ use crate::fmi::description::{BaseType, ModelDescription, Start, VarDef};
 use crate::fmi::model::{FmuModel, InstantiateArgs, LogLevel, LogSink, ModelError, ModelFactory, NoLog, Value};
 use crate::machine::{Machine, DEFAULT_MACHINE};
 use crate::params::{ParamKind, ParamValues};
-use crate::sim::{self, Inputs, MachineSim, Outputs, SimError, ARRAY_OUTPUTS, OUTPUTS};
+use crate::sim::{self, InputRates, Inputs, MachineSim, Outputs, SimError, ARRAY_OUTPUTS, OUTPUTS};
+use crate::solver::extrapolation::Extrapolator;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -34,7 +35,16 @@ pub struct GeneratorModel {
     phase: Phase,
     start_time: f64,
     outputs: Outputs,
+    /// The real inputs' history (f_grid, T_hyd, V_grid, excitation) for their extrapolation
+    /// over a step (`solver::extrapolation`; part of the state).
+    history: Extrapolator,
+    /// Input derivatives the master set for the next step (`fmi2SetRealInputDerivatives`),
+    /// per channel.
+    derivatives: [Option<f64>; 4],
 }
+
+/// Number of extrapolated real inputs (`variables::InputId::channel`).
+const CHANNELS: usize = 4;
 
 impl Clone for Box<dyn MachineSim> {
     fn clone(&self) -> Self {
@@ -78,7 +88,42 @@ impl GeneratorModel {
             phase: Phase::Configuring,
             start_time: 0.0,
             outputs: Outputs::default(),
+            history: Extrapolator::new(vec![50.0, 1.0, 1.0, 1.0]),
+            derivatives: [None; CHANNELS],
         })
+    }
+
+    /// The nominal scales of the extrapolated inputs (f_grid, T_hyd, V_grid, excitation): the
+    /// rated frequency, the rated torque, 1 pu, 1.
+    fn nominal_scales(pv: &ParamValues) -> Vec<f64> {
+        use crate::electrical::spec as es;
+        let get = |s: &crate::params::ParamSpec| pv.0.get(s.name).copied().unwrap_or(s.default);
+        let f = get(&es::RATED_FREQUENCY);
+        let poles = pv.0.get("pole.count").copied().unwrap_or(2.0).max(2.0);
+        let torque = get(&es::RATED_POWER) * get(&es::POWER_FACTOR) / (4.0 * std::f64::consts::PI * f / poles);
+        vec![f, torque, 1.0, 1.0]
+    }
+
+    /// The rates of the real inputs over the next step from t: the master's derivatives where
+    /// set, else their extrapolation (`solver.extrapolate_inputs`), else held; the history
+    /// records the inputs in every case.
+    fn input_rates(&mut self, t: f64, inputs: &Inputs) -> InputRates {
+        let u = [inputs.f_grid, inputs.t_hyd, inputs.v_grid, inputs.excitation];
+        let auto = self.history.rates(t, &u);
+        let on = self
+            .param_values()
+            .get_bool(&sim::spec::EXTRAPOLATE_INPUTS)
+            .unwrap_or(true);
+        let r: Vec<f64> = (0..CHANNELS)
+            .map(|k| self.derivatives[k].unwrap_or(if on { auto[k] } else { 0.0 }))
+            .collect();
+        self.derivatives = [None; CHANNELS];
+        InputRates {
+            f_grid: r[0],
+            t_hyd: r[1],
+            v_grid: r[2],
+            excitation: r[3],
+        }
     }
 
     /// Resolved parameter values (explicit > machine > default).
@@ -127,6 +172,8 @@ impl GeneratorModel {
         }
         self.outputs = s.outputs();
         self.sim = Some(s);
+        self.history = Extrapolator::new(Self::nominal_scales(&pv));
+        self.derivatives = [None; CHANNELS];
         Ok(())
     }
 
@@ -163,6 +210,12 @@ impl GeneratorModel {
                 Ok(Value::Real((OUTPUTS[k].get)(&self.outputs)))
             }
             Role::Param(_) => Ok(self.param_value(i)),
+            Role::Calculated(_) => {
+                if self.sim.is_none() {
+                    self.build_sim(&mut NoLog)?;
+                }
+                Ok(Value::Real(self.sim.as_ref().map_or(0.0, |s| s.start_field())))
+            }
             _ => Ok(self.values[i].clone()),
         }
     }
@@ -178,7 +231,9 @@ impl GeneratorModel {
             }
             Role::Param(_) => self.explicit[i] = true,
             Role::Input(_) => {}
-            Role::Output(_) | Role::Array(_) => return Err(ModelError::err("outputs cannot be set")),
+            Role::Output(_) | Role::Array(_) | Role::Calculated(_) => {
+                return Err(ModelError::err("outputs and calculated parameters cannot be set"))
+            }
         }
         self.values[i] = v;
         // A change during initialization invalidates a provisional simulation.
@@ -188,15 +243,20 @@ impl GeneratorModel {
         Ok(())
     }
 
-    /// Explicitly set parameters that the active model kind does not use.
+    /// Explicitly set parameters that the active model kind (and electrical model) does not
+    /// use.
     pub fn ignored_parameters(&self) -> Vec<&'static str> {
         let used = self.machine.model.specs().iter().chain(sim::common_specs());
         let used: Vec<&str> = used.map(|s| s.name).collect();
+        let electrical = crate::sim::electrical::model_of(&self.param_values())
+            .map_or(&[][..], crate::electrical::ElectricalModel::ignored_parameters);
         self.roles
             .iter()
             .zip(&self.explicit)
             .filter_map(|(r, e)| match r {
-                Role::Param(spec) if *e && !used.contains(&spec.name) => Some(spec.name),
+                Role::Param(spec) if *e && (!used.contains(&spec.name) || electrical.contains(&spec.name)) => {
+                    Some(spec.name)
+                }
                 _ => None,
             })
             .collect()
@@ -276,8 +336,9 @@ impl FmuModel for GeneratorModel {
                 LogLevel::Warning,
                 "logStatusWarning",
                 &format!(
-                    "parameter '{name}' was set but does not apply to model '{}'; it is ignored",
-                    self.machine.model.id()
+                    "parameter '{name}' was set but does not apply to model '{}' with electrical.model = {}; it is ignored",
+                    self.machine.model.id(),
+                    crate::sim::electrical::model_of(&self.param_values()).map_or("?", |m| m.label())
                 ),
             );
         }
@@ -295,10 +356,26 @@ impl FmuModel for GeneratorModel {
         Ok(())
     }
 
-    fn do_step(&mut self, _time: f64, step: f64, _log: &mut dyn LogSink) -> Result<(), ModelError> {
+    fn set_input_derivative(&mut self, var: usize, order: i32, value: f64) -> Result<(), ModelError> {
+        let Role::Input(id) = self.roles[var] else {
+            return Err(ModelError::err(format!("variable {var} is not an input")));
+        };
+        // the first derivative drives the step's ramp; higher orders are accepted and not used
+        // (FMI 2.0 lets an FMU use a lower order than the master provides)
+        if let (Some(k), 1) = (id.channel(), order) {
+            self.derivatives[k] = Some(value);
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, _log: &mut dyn LogSink) -> Result<(), ModelError> {
         let inputs = self.inputs();
-        let sim = self.sim.as_mut().ok_or_else(|| ModelError::err("not initialised"))?;
-        let r = sim.step(step, &inputs);
+        if self.sim.is_none() {
+            return Err(ModelError::err("not initialised"));
+        }
+        let rates = self.input_rates(time, &inputs);
+        let sim = self.sim.as_mut().expect("checked");
+        let r = sim.step_with_rates(step, &inputs, &rates);
         self.outputs = sim.outputs();
         r.map_err(sim_err)
     }
@@ -330,6 +407,11 @@ impl FmuModel for GeneratorModel {
         w.bool(self.sim.is_some());
         if let Some(s) = &self.sim {
             s.save(&mut w);
+        }
+        self.history.save(&mut w);
+        for d in self.derivatives {
+            w.bool(d.is_some());
+            w.f64(d.unwrap_or(0.0));
         }
         w.0
     }
@@ -389,10 +471,21 @@ impl FmuModel for GeneratorModel {
         let has_sim = r.bool().map_err(bad)?;
         next.sim = None;
         if has_sim {
-            let mut s = sim::build(&next.machine, &next.param_values()).map_err(sim_err)?;
+            let pv = next.param_values();
+            let mut s = sim::build(&next.machine, &pv).map_err(sim_err)?;
             s.load(&mut r).map_err(sim_err)?;
             next.outputs = s.outputs();
             next.sim = Some(s);
+            next.history = Extrapolator::new(Self::nominal_scales(&pv));
+        }
+        next.history.load(&mut r).map_err(bad)?;
+        for d in &mut next.derivatives {
+            let set = r.bool().map_err(bad)?;
+            let x = r.f64().map_err(bad)?;
+            if !x.is_finite() {
+                return Err(ModelError::err("serialized FMU state: non-finite input derivative"));
+            }
+            *d = set.then_some(x);
         }
         r.finish().map_err(bad)?;
         *self = next;
@@ -403,7 +496,10 @@ impl FmuModel for GeneratorModel {
 /// 2: the machines carry the speed state (inputs T_hyd and breaker, rotor slot, energy ledger).
 /// 3: one stepper: each machine saves its stepper state (time, rotor angle, second- and
 /// first-order states, the refactorisation policy's state and work counters) before its inputs.
-const STATE_VERSION: u64 = 3;
+/// 4: the electrical side: inputs V_grid and grid.angle, the salient-pole states (first-order
+/// states of the stepper), the step's input path and grid angle, E_fd,0, the field's work;
+/// after the simulation the inputs' extrapolation history and the master's input derivatives.
+const STATE_VERSION: u64 = 4;
 
 /// Factory registered with the FMI layer.
 pub struct GeneratorFactory;

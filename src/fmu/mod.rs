@@ -31,7 +31,7 @@ pub mod variables;
 
 use crate::fmi::registry::Registry;
 
-use crate::plant::{governor::Governor, grid::Grid, turbine::Turbine};
+use crate::plant::{exciter::Exciter, governor::Governor, grid::Grid, turbine::Turbine};
 
 /// Models this binary can instantiate, selected by the GUID (FMI 2.0) or instantiation
 /// token (FMI 3.0) of their model description: the generator and its plant partners. Each
@@ -41,6 +41,7 @@ pub static REGISTRY: Registry = Registry::new(&[
     &block::BlockFactory::<Turbine>::new(),
     &block::BlockFactory::<Governor>::new(),
     &block::BlockFactory::<Grid>::new(),
+    &block::BlockFactory::<Exciter>::new(),
 ]);
 
 /// (model identifier, model description) of every FMU this binary provides.
@@ -56,7 +57,8 @@ pub fn all_descriptions() -> Vec<(String, crate::fmi::description::ModelDescript
 }
 
 /// A co-simulation model description with the capabilities every FMU of this product has
-/// (variable steps, state get/set/serialize, many instances, no input/output derivatives).
+/// (variable steps, state get/set/serialize, many instances, input derivatives
+/// (`fmi2SetRealInputDerivatives`), no output derivatives).
 pub fn cs_description(
     model_identifier: &str,
     description: &str,
@@ -73,7 +75,7 @@ pub fn cs_description(
         generation_tool: format!("hydrogenerator {}", env!("CARGO_PKG_VERSION")),
         capabilities: CoSimCapabilities {
             can_handle_variable_communication_step_size: true,
-            can_interpolate_inputs: false,
+            can_interpolate_inputs: true,
             max_output_derivative_order: 0,
             can_run_asynchronuously: false,
             can_be_instantiated_only_once_per_process: false,

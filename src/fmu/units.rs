@@ -40,6 +40,14 @@ pub fn all_units() -> Vec<UnitDef> {
         u("Pa", 1, -1, -2, 0, vec![d("GPa", 1e-9), d("MPa", 1e-6)]),
         u("Pa.s", 1, -1, -1, 0, vec![d("mPa.s", 1e3)]),
         u("W", 1, 2, -3, 0, vec![d("kW", 1e-3), d("MW", 1e-6)]),
+        // reactive and apparent power: the dimension of the watt, their own names as in IEC 60050
+        u("var", 1, 2, -3, 0, vec![d("kvar", 1e-3), d("Mvar", 1e-6)]),
+        u("VA", 1, 2, -3, 0, vec![d("kVA", 1e-3), d("MVA", 1e-6)]),
+        // volt = kg m^2 s^-3 A^-1
+        UnitDef {
+            a: -1,
+            ..u("V", 1, 2, -3, 0, vec![d("kV", 1e-3)])
+        },
         // tesla = kg s^-2 A^-1
         UnitDef {
             a: -1,

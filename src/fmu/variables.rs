@@ -17,6 +17,8 @@ pub const MODEL_IDENTIFIER: &str = "HydroGenerator";
 pub enum Role {
     Input(InputId),
     Output(usize),
+    /// A calculated parameter (index into [`CALCULATED`]).
+    Calculated(usize),
     /// FMI 3.0 array output (index into [`ARRAY_OUTPUTS`]).
     Array(usize),
     Machine,
@@ -28,6 +30,8 @@ pub enum InputId {
     FGrid,
     Excitation,
     THyd,
+    VGrid,
+    GridAngle,
     Breaker,
 }
 
@@ -38,10 +42,32 @@ impl InputId {
             InputId::FGrid => inputs.f_grid = x,
             InputId::Excitation => inputs.excitation = x,
             InputId::THyd => inputs.t_hyd = x,
+            InputId::VGrid => inputs.v_grid = x,
+            InputId::GridAngle => inputs.grid_angle = x,
             InputId::Breaker => inputs.breaker = x != 0.0,
         }
     }
+
+    /// The channel of the input in the extrapolation of the real inputs (f_grid, T_hyd,
+    /// V_grid, excitation); `None`: not extrapolated (the grid angle follows f_grid within a
+    /// step, the breaker switches).
+    pub fn channel(self) -> Option<usize> {
+        match self {
+            InputId::FGrid => Some(0),
+            InputId::THyd => Some(1),
+            InputId::VGrid => Some(2),
+            InputId::Excitation => Some(3),
+            InputId::GridAngle | InputId::Breaker => None,
+        }
+    }
 }
+
+/// Calculated parameters: (name, unit, description).
+pub const CALCULATED: &[(&str, &str, &str)] = &[(
+    "init.E_fd",
+    "1",
+    "Field voltage E_fd,0 of the start [pu, air-gap-line base] (salient_pole; 0 for paper_b): the steady field for T_hyd, init.V_t and V_grid at the start divided by the start's excitation, so that E_fd = excitation * init.E_fd.",
+)];
 
 /// Inputs: (id, name, unit, start, min, max, description).
 pub const INPUTS: &[(InputId, &str, &str, f64, f64, f64, &str)] = &[
@@ -61,7 +87,7 @@ pub const INPUTS: &[(InputId, &str, &str, f64, f64, f64, &str)] = &[
         1.0,
         0.0,
         5.0,
-        "Relative field excitation; magnetic forces scale with its square.",
+        "Relative field excitation, 1 = the start's field: salient_pole, field voltage E_fd = excitation * init.E_fd; paper_b, the magnetic forces scale with its square. 0: the unmagnetised machine (no magnetic force in any model).",
     ),
     (
         InputId::THyd,
@@ -71,6 +97,24 @@ pub const INPUTS: &[(InputId, &str, &str, f64, f64, f64, &str)] = &[
         -1e10,
         1e10,
         "Turbine (hydraulic) torque on the rotor, driving it when positive; the machine starts at the operating point where T_el balances it (tilting_pad_rig: not used).",
+    ),
+    (
+        InputId::VGrid,
+        "V_grid",
+        "1",
+        1.0,
+        0.0,
+        2.0,
+        "Grid voltage magnitude [pu of electrical.rated_voltage] behind electrical.x_grid (salient_pole; 0: a bolted fault at the grid bus).",
+    ),
+    (
+        InputId::GridAngle,
+        "grid.angle",
+        "rad",
+        0.0,
+        -1e9,
+        1e9,
+        "Grid voltage angle [rad, electrical] in the frame turning at electrical.rated_frequency (the convention of RMS tools), used with grid.use_angle instead of integrating f_grid; within a step the angle follows f_grid.",
     ),
 ];
 
@@ -153,6 +197,16 @@ pub fn variables() -> Vec<(VarDef, Role)> {
     for (i, o) in OUTPUTS.iter().enumerate() {
         b.real_output(o.name, o.unit, o.description);
         roles.push(Role::Output(i));
+    }
+    for (k, (name, unit, desc)) in CALCULATED.iter().enumerate() {
+        b.push(VarDef::new(
+            *name,
+            crate::fmi::description::Causality::CalculatedParameter,
+            crate::fmi::description::Variability::Fixed,
+            VarType::real(unit, None, None),
+            *desc,
+        ));
+        roles.push(Role::Calculated(k));
     }
     let names: Vec<&str> = crate::machine::PRESETS.iter().map(|(n, _)| *n).collect();
     let machine = b.parameter(

@@ -36,24 +36,27 @@ use std::path::{Path, PathBuf};
 /// run time, so none outlives a library unload).
 mod tables {
     use crate::bearing::spec::{lower, upper};
+    use crate::electrical;
     use crate::magnetics;
     use crate::mechanics::{rigid4dof, rim, tilting_pad_rig};
     use crate::params::ParamSpec;
     use crate::specs::{concat, total};
 
-    /// The rigid 4-DOF machine: mechanics, tilting-pad bearings, then air-gap field and shapes.
+    /// The rigid 4-DOF machine: mechanics, tilting-pad bearings, air-gap field and shapes, then
+    /// the electrical machine.
     const RIGID4DOF_PARTS: &[&[ParamSpec]] = &[
         rigid4dof::spec::ALL,
         rigid4dof::spec::TILTING_PAD,
         upper::ALL,
         lower::ALL,
         magnetics::spec::ALL,
+        electrical::spec::ALL,
     ];
     pub static RIGID4DOF: [ParamSpec; total(RIGID4DOF_PARTS)] = concat(RIGID4DOF_PARTS);
 
-    /// The flexible rim: rim mechanics, magnetic law, then the tilting-pad bearings
-    /// (`bearing.model = 1`).
-    const RIM_PARTS: &[&[ParamSpec]] = &[rim::spec::ALL, upper::ALL, lower::ALL];
+    /// The flexible rim: rim mechanics, magnetic law, the tilting-pad bearings
+    /// (`bearing.model = 1`), then the electrical machine.
+    const RIM_PARTS: &[&[ParamSpec]] = &[rim::spec::ALL, upper::ALL, lower::ALL, electrical::spec::ALL];
     pub static RIM: [ParamSpec; total(RIM_PARTS)] = concat(RIM_PARTS);
 
     /// The Paper A rig and its two bearings.
@@ -101,6 +104,7 @@ impl ModelKind {
 /// Presets compiled into the binary (also copied to the FMU's `resources/machines/`).
 pub const PRESETS: &[(&str, &str)] = &[
     ("prototype", include_str!("presets/prototype.toml")),
+    ("paper_b", include_str!("presets/paper_b.toml")),
     (
         "prototype_tilting_pad",
         include_str!("presets/prototype_tilting_pad.toml"),

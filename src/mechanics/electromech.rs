@@ -138,7 +138,7 @@ mod tests {
         // sin(pψ)/p = ψ(1 − (pψ)²/6 + …): the laws differ by the cubic term only
         for psi in [1e-4, -3e-4] {
             let rel = (lin.synchronising(psi) - sin.synchronising(psi)) / lin.synchronising(psi);
-            let cubic = (26.0 * psi as f64).powi(2) / 6.0;
+            let cubic = (26.0 * psi).powi(2) / 6.0;
             assert!((rel - cubic).abs() < 0.01 * cubic, "{rel} vs {cubic}");
         }
         assert_eq!(lin.stiffness(0.0), sin.stiffness(0.0));

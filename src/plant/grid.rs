@@ -6,6 +6,12 @@
 //! with H the inertia constant of the rest of the system, D the load damping (pu power per pu
 //! frequency) and P_load(t) = P_load,0 + ΔP for t ≥ t_step. With one regulating unit of droop
 //! R (pu, on S) the steady deviation is Δf/f₀ = −(ΔP/S)/(1/R + D).
+//!
+//! The grid voltage's angle in the frame turning at f₀ (the convention of RMS simulation
+//! tools), θ = ∫2π(f − f₀) dt [rad el.], is a second state and the output `angle`: a
+//! generator that takes it (HydroGenerator's `grid.angle` with `grid.use_angle`, its
+//! `electrical.rated_frequency` = f₀) follows the grid's angle without integrating a sampled
+//! frequency.
 
 use super::{Block, BlockInfo, SignalSpec};
 use crate::params::{ParamError, ParamValues};
@@ -79,6 +85,14 @@ pub static INFO: BlockInfo = BlockInfo {
             max: 1e12,
             description: "Load (before frequency dependence).",
         },
+        SignalSpec {
+            name: "angle",
+            unit: "rad",
+            start: 0.0,
+            min: -1e12,
+            max: 1e12,
+            description: "Grid voltage angle [rad, electrical] in the frame turning at grid.f_nominal: the integral of 2*pi*(f - f_nominal), 0 at the start.",
+        },
     ],
     params: spec::ALL,
     sources: "Kundur, Power System Stability and Control (1994), section 11.1.3.",
@@ -130,23 +144,25 @@ impl Block for Grid {
         Ok(g)
     }
 
-    /// State: Δf/f₀.
+    /// States: Δf/f₀ and the angle θ.
     fn n_states(&self) -> usize {
-        1
+        2
     }
 
     fn initial_state(&self, _t0: f64, _u: &[f64]) -> Vec<f64> {
-        vec![0.0]
+        vec![0.0, 0.0]
     }
 
     fn derivatives(&self, _t: f64, t_seg: f64, x: &[f64], u: &[f64], dx: &mut [f64]) {
         let imbalance = (u[0] + self.other - self.load_at(t_seg)) / self.base;
         dx[0] = (imbalance - self.d * x[0]) / (2.0 * self.h);
+        dx[1] = 2.0 * std::f64::consts::PI * self.f0 * x[0];
     }
 
     fn outputs(&self, t: f64, x: &[f64], _u: &[f64], y: &mut [f64]) {
         y[0] = self.f0 * (1.0 + x[0]);
         y[1] = self.load_at(t);
+        y[2] = x[1];
     }
 
     fn breakpoints(&self) -> Vec<f64> {

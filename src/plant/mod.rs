@@ -1,8 +1,9 @@
 //! Plant partners of the generator for grid-frequency studies: a hydraulic turbine with its
-//! penstock, a speed governor and an aggregated grid. Each is a small continuous-time block
+//! penstock, a speed governor, a static exciter with voltage regulator and an aggregated grid. Each is a small continuous-time block
 //! (states, inputs, outputs, parameters with units) integrated by [`ode`]; the FMU layer
 //! wraps any [`Block`] as an FMU (`crate::fmu::block`). Nothing here knows about FMI.
 
+pub mod exciter;
 pub mod governor;
 pub mod grid;
 pub mod ode;

@@ -11,29 +11,52 @@ pub struct BlockState {
     pub x: Vec<f64>,
 }
 
-/// One RK4 step of length `h` with inputs `u` held constant, inside the breakpoint segment
-/// that contains `t_seg`.
-pub fn rk4<B: Block>(b: &B, s: &mut BlockState, u: &[f64], h: f64, t_seg: f64) {
+/// One RK4 step of length `h` with the inputs `u(t)` (evaluated at the stages' times), inside
+/// the breakpoint segment that contains `t_seg`.
+fn rk4_with<B: Block>(b: &B, s: &mut BlockState, u: &dyn Fn(f64) -> Vec<f64>, h: f64, t_seg: f64) {
     let n = s.x.len();
     let mut k = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
     let mut tmp = vec![0.0; n];
-    b.derivatives(s.t, t_seg, &s.x, u, &mut k[0]);
+    b.derivatives(s.t, t_seg, &s.x, &u(s.t), &mut k[0]);
     for (stage, (c, dt)) in [(0.5, 0.5), (0.5, 0.5), (1.0, 1.0)].iter().enumerate() {
-        for i in 0..n {
-            tmp[i] = s.x[i] + c * h * k[stage][i];
+        for ((t, x), k) in tmp.iter_mut().zip(&s.x).zip(&k[stage]) {
+            *t = x + c * h * k;
         }
         let (_, rest) = k.split_at_mut(stage + 1);
-        b.derivatives(s.t + dt * h, t_seg, &tmp, u, &mut rest[0]);
+        let t = s.t + dt * h;
+        b.derivatives(t, t_seg, &tmp, &u(t), &mut rest[0]);
     }
-    for i in 0..n {
-        s.x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    for (i, x) in s.x.iter_mut().enumerate() {
+        *x += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     }
     s.t += h;
     b.project(&mut s.x);
 }
 
-/// Advance by `h` with sub-steps no longer than `max_step`, split at breakpoints.
+/// One RK4 step of length `h` with inputs `u` held constant, inside the breakpoint segment
+/// that contains `t_seg`.
+pub fn rk4<B: Block>(b: &B, s: &mut BlockState, u: &[f64], h: f64, t_seg: f64) {
+    rk4_with(b, s, &|_| u.to_vec(), h, t_seg);
+}
+
+/// Advance by `h` with sub-steps no longer than `max_step`, split at breakpoints, inputs held.
 pub fn advance<B: Block>(b: &B, s: &mut BlockState, u: &[f64], h: f64, max_step: f64) {
+    advance_ramp(b, s, u, &vec![0.0; u.len()], h, max_step);
+}
+
+/// Advance by `h` with the inputs u(t) = u₀ + u̇ (t − t₀) over the step (t₀ the state's time;
+/// `rates` = u̇, zero: held, bit for bit [`advance`]), sub-steps no longer than `max_step`,
+/// split at breakpoints.
+pub fn advance_ramp<B: Block>(b: &B, s: &mut BlockState, u0: &[f64], rates: &[f64], h: f64, max_step: f64) {
+    let t0 = s.t;
+    let held = rates.iter().all(|r| *r == 0.0);
+    let u = |t: f64| -> Vec<f64> {
+        if held {
+            u0.to_vec()
+        } else {
+            u0.iter().zip(rates).map(|(x, r)| x + r * (t - t0)).collect()
+        }
+    };
     let t_end = s.t + h;
     let mut marks: Vec<f64> = b
         .breakpoints()
@@ -51,7 +74,7 @@ pub fn advance<B: Block>(b: &B, s: &mut BlockState, u: &[f64], h: f64, max_step:
         let hs = span / n as f64;
         let t_seg = s.t + 0.5 * span;
         for _ in 0..n {
-            rk4(b, s, u, hs, t_seg);
+            rk4_with(b, s, &u, hs, t_seg);
         }
         s.t = m;
     }

@@ -3,7 +3,6 @@
 //! [`MachineSim::array_output`](super::MachineSim::array_output); a model that does not
 //! compute one leaves it empty and the FMU reports zeros of the declared length.
 
-use super::Inputs;
 use crate::mechanics::electromech::wrap_lead;
 use crate::mechanics::rim::speed::{Drive, SpeedModel, SLOT};
 use crate::mechanics::rim::{dof, magnetic, RimModel};
@@ -85,7 +84,8 @@ pub const ARRAY_OUTPUTS: &[ArrayOutput] = &[
 
 /// Per-pole arrays of the flexible-rim machine at the hub-frame state `u`, `v` and hub angle
 /// `angle`: the same pole kinematics, gaps and magnetic forces as `rim_outputs` (whose
-/// scalar outputs are their sums, minimum and probe-pole entries).
+/// scalar outputs are their sums, minimum and probe-pole entries), with the drive `d` and the
+/// field of the radial pull `field`.
 #[allow(clippy::too_many_arguments)]
 pub fn rim_array(
     which: ArrayId,
@@ -94,7 +94,8 @@ pub fn rim_array(
     u: &DVector<f64>,
     v: &DVector<f64>,
     angle: f64,
-    inputs: &Inputs,
+    d: &Drive,
+    field: f64,
     out: &mut Vec<f64>,
 ) {
     let p = &model.p;
@@ -110,16 +111,9 @@ pub fn rim_array(
         ArrayId::PolesFr => out.extend(
             magnetic::gaps(p, u.as_slice(), angle)
                 .iter()
-                .map(|g| magnetic::radial_force(p, g.0, inputs.excitation)),
+                .map(|g| magnetic::radial_force(p, g.0, field)),
         ),
-        ArrayId::PolesFt => {
-            let d = Drive {
-                omega_s: p.speed(inputs.f_grid),
-                t_hyd: inputs.t_hyd,
-                breaker: inputs.breaker,
-            };
-            out.extend(speed.tangential_forces(u, v, &d));
-        }
+        ArrayId::PolesFt => out.extend(speed.tangential_forces(u, v, d)),
         ArrayId::UpperPadForce | ArrayId::LowerPadForce => {}
     }
 }

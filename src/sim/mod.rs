@@ -15,6 +15,7 @@
 //! save/load through [`Integration::save`]).
 
 pub mod arrays;
+pub mod electrical;
 pub mod outputs;
 pub mod rig;
 pub mod rigid;
@@ -23,6 +24,7 @@ pub mod rim;
 pub mod rim_nonlinear;
 
 pub use arrays::{ArrayId, ArrayOutput, ARRAY_OUTPUTS};
+pub use electrical::InputRates;
 pub use outputs::{Outputs, OUTPUTS};
 
 use crate::bytes::{BytesError, Reader, Writer};
@@ -30,12 +32,14 @@ use crate::machine::{Machine, ModelKind};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use crate::solver::stepper::{Dynamics, Refactorisation, State, Stepper};
 
-/// Inputs held constant over a communication step.
+/// Inputs at a communication point (held over the step unless rates are given,
+/// [`InputRates`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     /// Grid frequency [Hz].
     pub f_grid: f64,
-    /// Relative field excitation [1]; magnetic forces scale with its square.
+    /// Relative field excitation [1]: `paper_b`, magnetic forces scale with its square;
+    /// `salient_pole`, the field voltage is excitation · E_fd,0 (1 = the start's field).
     pub excitation: f64,
     /// Turbine (hydraulic) torque on the hub [N m], driving the rotor when positive.
     pub t_hyd: f64,
@@ -43,15 +47,32 @@ pub struct Inputs {
     /// field turns at 4π f_grid / n and the tangential magnetic forces act; open: no
     /// electrical torque (the excitation's radial pull stays).
     pub breaker: bool,
+    /// Grid voltage magnitude [pu] behind `electrical.x_grid` (`salient_pole`).
+    pub v_grid: f64,
+    /// Grid voltage angle [rad el.] in the frame turning at `electrical.rated_frequency`
+    /// (used with `grid.use_angle`, `sim::electrical`).
+    pub grid_angle: f64,
 }
 
 impl Inputs {
+    /// The defaults (50 Hz, excitation 1, no torque, breaker closed, 1 pu, angle 0).
+    pub const DEFAULT: Inputs = Inputs {
+        f_grid: 50.0,
+        excitation: 1.0,
+        t_hyd: 0.0,
+        breaker: true,
+        v_grid: 1.0,
+        grid_angle: 0.0,
+    };
+
     /// Write the inputs (part of a simulation's serialized state).
     pub fn save(&self, w: &mut Writer) {
         w.f64(self.f_grid);
         w.f64(self.excitation);
         w.f64(self.t_hyd);
         w.bool(self.breaker);
+        w.f64(self.v_grid);
+        w.f64(self.grid_angle);
     }
 
     /// Read what [`Inputs::save`] wrote.
@@ -61,24 +82,21 @@ impl Inputs {
             excitation: r.f64()?,
             t_hyd: r.f64()?,
             breaker: r.bool()?,
+            v_grid: r.f64()?,
+            grid_angle: r.f64()?,
         })
     }
 }
 
 impl Default for Inputs {
     fn default() -> Self {
-        Inputs {
-            f_grid: 50.0,
-            excitation: 1.0,
-            t_hyd: 0.0,
-            breaker: true,
-        }
+        Inputs::DEFAULT
     }
 }
 
 /// Solver and start-up settings (common to all machines; declared in [`crate::specs`]).
 pub mod spec {
-    pub use crate::specs::{INIT_SPEED, MAX_STEP, RHO_INF, STEADY_START};
+    pub use crate::specs::{EXTRAPOLATE_INPUTS, INIT_SPEED, MAX_STEP, RHO_INF, STEADY_START};
     pub const ALL: &[crate::params::ParamSpec] = crate::specs::SOLVER;
 }
 
@@ -200,7 +218,12 @@ pub trait MachineSim: Send {
     /// settings ask for it and one exists). Returns notices (e.g. why no steady state).
     fn initialize(&mut self, t0: f64, inputs: &Inputs) -> Result<Vec<Notice>, SimError>;
     /// Advance by `h` > 0 with inputs held constant.
-    fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError>;
+    fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
+        self.step_with_rates(h, inputs, &InputRates::ZERO)
+    }
+    /// Advance by `h` > 0 with the inputs u(t) = u_k + u̇ (t − t_k) over the step (`rates`);
+    /// a model that cannot follow rates holds the inputs.
+    fn step_with_rates(&mut self, h: f64, inputs: &Inputs, rates: &InputRates) -> Result<(), SimError>;
     fn time(&self) -> f64;
     fn outputs(&self) -> Outputs;
     /// Dynamic state only (parameters are rebuilt by the owner).
@@ -212,6 +235,11 @@ pub trait MachineSim: Send {
     fn array_output(&self, which: ArrayId, out: &mut Vec<f64>) {
         let _ = which;
         out.clear();
+    }
+    /// The field voltage E_fd,0 [pu] of the start (`init.E_fd`; 0 without the salient-pole
+    /// model).
+    fn start_field(&self) -> f64 {
+        0.0
     }
 }
 
@@ -235,7 +263,14 @@ pub fn build(machine: &Machine, values: &ParamValues) -> Result<Box<dyn MachineS
         ModelKind::Rigid4Dof => {
             let p = crate::mechanics::rigid4dof::Rigid4DofParams::from_values(values)?;
             let mag = crate::mechanics::rigid4dof::magnetic::RigidMagnetics::from_values(values, &p, &machine.shapes)?;
-            Ok(Box::new(rigid::RigidSim::new(p, settings).with_magnetics(mag)))
+            let poles = p.pole_count as usize;
+            let elec = electrical::ElectricalSide::from_values(values, poles)?;
+            let phase = electrical::GridPhase::from_values(values, poles as f64)?;
+            Ok(Box::new(
+                rigid::RigidSim::new(p, settings)
+                    .with_magnetics(mag)
+                    .with_electrical(elec, phase),
+            ))
         }
         ModelKind::TiltingPadRig => Ok(Box::new(rig::RigSim::from_values(values, machine, settings)?)),
         ModelKind::FlexibleRim => Ok(Box::new(rim::build_rim(machine, values, settings)?)),

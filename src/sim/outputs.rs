@@ -26,8 +26,16 @@ pub struct Outputs {
     pub pole_dr: f64,
     pub pole_dalpha: f64,
     pub t_el: f64,
-    /// Electrical power T_el Ω [W].
+    /// Electrical power delivered [W]: T_el Ω (`paper_b`), the terminal power (salient pole).
     pub p_el: f64,
+    /// Salient-pole model only (0 otherwise): reactive power [var], terminal voltage and
+    /// current [pu], field voltage [pu], emf behind x_d [pu], field current [pu].
+    pub q_el: f64,
+    pub v_t: f64,
+    pub i_t: f64,
+    pub e_fd: f64,
+    pub e_q: f64,
+    pub field_current: f64,
     /// Per guide bearing (upper a, lower b): film force on the rotor, journal eccentricity
     /// ratio and load angle (tilting-pad models; linear bearings: see each model).
     pub bearing_upper_fx: f64,
@@ -38,6 +46,22 @@ pub struct Outputs {
     pub bearing_lower_fy: f64,
     pub bearing_lower_eccentricity: f64,
     pub bearing_lower_load_angle: f64,
+}
+
+impl Outputs {
+    /// Take the electrical outputs of the salient-pole model (P_el, T_el, load angle, Q_el,
+    /// V_t, I_t, E_fd, E_q, field current).
+    pub fn set_electrical(&mut self, e: &crate::electrical::ElectricalOutputs) {
+        self.p_el = e.p_el;
+        self.t_el = e.torque;
+        self.load_angle = e.load_angle;
+        self.q_el = e.q_el;
+        self.v_t = e.v_t;
+        self.i_t = e.i_t;
+        self.e_fd = e.e_fd;
+        self.e_q = e.e_q;
+        self.field_current = e.field_current;
+    }
 }
 
 /// Declaration of one output.
@@ -88,7 +112,7 @@ pub const OUTPUTS: &[OutputSpec] = &[
     OutputSpec {
         name: "load_angle",
         unit: "rad",
-        description: "Electrical load angle: pole pairs times the mean lead of the pole faces over the stator field, the hub's lead reduced to one pole pitch (positive when generating; 0 for models without a speed state).",
+        description: "Electrical load angle [rad el.]: the rotor's q-axis (pole pairs times the mean lead of the pole faces) ahead of the grid voltage phasor, electrical.x_grid included, in (-pi, pi] (positive when generating; 0 for models without a speed state).",
         get: |o| o.load_angle,
     },
     OutputSpec {
@@ -160,8 +184,44 @@ pub const OUTPUTS: &[OutputSpec] = &[
     OutputSpec {
         name: "P_el",
         unit: "W",
-        description: "Electrical power T_el * speed delivered to the grid (0 with the breaker open).",
+        description: "Active electrical power delivered to the grid (0 with the breaker open): salient_pole, the terminal power of the salient-pole model; paper_b, T_el * speed.",
         get: |o| o.p_el,
+    },
+    OutputSpec {
+        name: "Q_el",
+        unit: "var",
+        description: "Reactive power at the terminals, positive when supplied (over-excited) (salient_pole; 0 for paper_b).",
+        get: |o| o.q_el,
+    },
+    OutputSpec {
+        name: "V_t",
+        unit: "1",
+        description: "Terminal voltage [pu of electrical.rated_voltage]; with the stator open the speed voltage (salient_pole; 0 for paper_b).",
+        get: |o| o.v_t,
+    },
+    OutputSpec {
+        name: "I_t",
+        unit: "1",
+        description: "Stator current [pu of the rated current] (salient_pole; 0 for paper_b).",
+        get: |o| o.i_t,
+    },
+    OutputSpec {
+        name: "E_fd",
+        unit: "1",
+        description: "Field voltage E_fd = excitation * init.E_fd [pu, air-gap-line base: 1 pu gives 1 pu open-circuit voltage unsaturated] (salient_pole; 0 for paper_b).",
+        get: |o| o.e_fd,
+    },
+    OutputSpec {
+        name: "E_q",
+        unit: "1",
+        description: "Unsaturated emf behind x_d, the E_q of the phasor diagram [pu] (salient_pole; 0 for paper_b).",
+        get: |o| o.e_q,
+    },
+    OutputSpec {
+        name: "field_current",
+        unit: "1",
+        description: "Field current X_ad*I_fd [pu, air-gap-line base] (salient_pole; 0 for paper_b).",
+        get: |o| o.field_current,
     },
     OutputSpec {
         name: "bearing.upper.Fx",

@@ -186,7 +186,7 @@ impl MachineSim for RigSim {
         Ok(notices)
     }
 
-    fn step(&mut self, h: f64, _inputs: &Inputs) -> Result<(), SimError> {
+    fn step_with_rates(&mut self, h: f64, _inputs: &Inputs, _rates: &InputRates) -> Result<(), SimError> {
         self.check_step(h)?;
         self.advance(h)
     }

@@ -20,6 +20,17 @@
 //! unbalance. (The torque of the shape loads and the second-order spin-tilt coupling
 //! ½J_p(θxθ̇y − θyθ̇x) are not modelled.)
 //!
+//! # The salient-pole model (`electrical.model = salient_pole`)
+//! T_el is the salient-pole model's torque T_b T_e(x, δ, Ω/Ω_b) with δ = pψ − φ
+//! (`sim::electrical`), and its three states x = (E'_q, ψ_kd, ψ''_q) are first-order states
+//! of the same stepper: ẋ = f(x, δ, E_fd, V_grid) ([`crate::electrical`]). The radial pull
+//! scales with the model's air-gap flux, s = |ψ_ag|² (exactly 0 unmagnetised) in place of
+//! e²: −sK_m, and the shape and Maxwell loads at the field √s. The tangent is the dense
+//! 8 × 8 matrix with the exact blocks of `docs/electrical.md` ("The electrical states in the
+//! monolithic step"): the torque's slopes in the rotor row (∂T_el/∂δ p, ∂T_el/∂Ω and the
+//! states' columns), the pull's rank-one columns (∂s/∂δ, ∂s/∂x), and the states' rows.
+//! The energy balance is then T_hyd Ω = dE/dt + P_el + r_a|i|²S + P_diss (tested).
+//!
 //! # Integration
 //! The one stepper ([`crate::solver::stepper`]) on the residual of these five equations at
 //! the intermediate point, with the dense 5 × 5 tangent c_a M + c_v C + c_q K (M with the
@@ -39,11 +50,13 @@
 //! and the speed is not zero). When the machine is unstable at the operating point no periodic
 //! state exists: it then starts at rest and says so.
 
+use super::electrical::{ElectricalSide, GridPhase, InputPath};
 use super::*;
 use crate::analysis::modes;
 use crate::analysis::rigid4dof::unbalance_response;
 use crate::analysis::shape_response;
 use crate::bytes::{Reader, Writer};
+use crate::electrical::{Coupling, Terminal};
 use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::{Rigid4DofMatrices, Rigid4DofParams, SLOT};
@@ -54,6 +67,8 @@ use nalgebra::{DMatrix, DVector, Dyn, Matrix4, Vector4, LU};
 use num_complex::Complex64;
 
 const N: usize = 5;
+/// First-order states of the salient-pole model.
+const M_EL: usize = crate::electrical::model::N_STATES;
 
 #[derive(Clone)]
 pub struct RigidSim {
@@ -74,6 +89,12 @@ pub struct RigidSim {
     mag: RigidMagnetics,
     /// The factorised tangent of the stepper.
     lu: Option<LU<f64, Dyn, Dyn>>,
+    /// The salient-pole model (`None`: the `paper_b` law of `sync_torque`).
+    elec: Option<ElectricalSide>,
+    /// The grid voltage angle against the frame (`sim::electrical`).
+    phase: GridPhase,
+    /// The inputs over the current (last) step.
+    path: InputPath,
 }
 
 fn dm(m: &Matrix4<f64>) -> DMatrix<f64> {
@@ -97,7 +118,73 @@ impl RigidSim {
             settings,
             inputs: Inputs::default(),
             lu: None,
+            elec: None,
+            phase: GridPhase {
+                use_angle: false,
+                rated_frequency: 50.0,
+                pole_pairs: p.pole_count as f64 / 2.0,
+                offset: 0.0,
+                phi: 0.0,
+            },
+            path: InputPath::held(Inputs::default(), 0.0, 0.0),
             p,
+        }
+    }
+
+    /// Drive the rotor by the salient-pole model (`Some`) instead of the `paper_b` law, with
+    /// the grid angle settings `phase`.
+    pub fn with_electrical(mut self, elec: Option<ElectricalSide>, phase: GridPhase) -> Self {
+        self.elec = elec;
+        self.phase = phase;
+        self.int.state = State::zeros(N, self.m());
+        self
+    }
+
+    /// The electrical side, when the salient-pole model drives the rotor.
+    pub fn electrical(&self) -> Option<&ElectricalSide> {
+        self.elec.as_ref()
+    }
+
+    /// First-order states (3 with the salient-pole model).
+    fn m(&self) -> usize {
+        if self.elec.is_some() {
+            M_EL
+        } else {
+            0
+        }
+    }
+
+    /// The electrical states (E'_q, ψ_kd, ψ''_q) of `y`.
+    fn xel(y: &DVector<f64>) -> crate::electrical::State {
+        [y[0], y[1], y[2]]
+    }
+
+    /// The electrical side's inputs at (q, v) and time t.
+    fn terminal(&self, q: &DVector<f64>, v: &DVector<f64>, t: f64) -> Terminal {
+        let pp = self.p.pole_count as f64 / 2.0;
+        Terminal {
+            delta: pp * q[SLOT] - self.path.phi(t),
+            speed: self.p.speed(self.path.start.f_grid) + v[SLOT],
+            excitation: self.path.excitation(t),
+            v_grid: self.path.v_grid(t),
+            f_grid: self.path.start.f_grid,
+            breaker: self.path.start.breaker,
+        }
+    }
+
+    /// The electrical side at a point (salient-pole model only).
+    fn coupling(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, t: f64) -> Option<Coupling> {
+        self.elec
+            .as_ref()
+            .map(|e| e.machine.couple(&Self::xel(y), &self.terminal(q, v, t)))
+    }
+
+    /// The field the radial pull sees, relative to `magnetic.flux_density`: e (`paper_b`) or
+    /// √s (salient pole).
+    fn field(&self, c: Option<&Coupling>, t: f64) -> f64 {
+        match c {
+            Some(c) => c.pull.sqrt(),
+            None => self.path.excitation(t),
         }
     }
 
@@ -179,13 +266,30 @@ impl RigidSim {
         self.p.sync_torque(inputs.excitation)
     }
 
-    /// Electrical torque at (ψ, slip) for the inputs (0 with the breaker open).
+    /// Electrical torque of the `paper_b` law at (ψ, slip) for the inputs (0 with the breaker
+    /// open), on the lead ψ − φ/p over the grid angle.
     pub fn electrical_torque(&self, q: &DVector<f64>, v: &DVector<f64>, inputs: &Inputs) -> f64 {
+        self.law_torque(q, v, inputs, self.path.phi(self.int.state.t), 0.0)
+    }
+
+    fn law_torque(&self, q: &DVector<f64>, v: &DVector<f64>, inputs: &Inputs, phi: f64, phi_rate: f64) -> f64 {
         if !inputs.breaker {
             return 0.0;
         }
         let law = self.law(inputs);
-        law.torque(wrap_lead(q[SLOT], law.pole_pairs), v[SLOT])
+        let pp = law.pole_pairs;
+        law.torque(wrap_lead(q[SLOT] - phi / pp, pp), v[SLOT] - phi_rate / pp)
+    }
+
+    /// T_el [N m] at a point: the salient-pole model's, or the `paper_b` law's.
+    fn torque_at(&self, q: &DVector<f64>, v: &DVector<f64>, c: Option<&Coupling>, t: f64) -> f64 {
+        match c {
+            Some(c) => c.torque,
+            None => {
+                let inputs = self.path.at(t);
+                self.law_torque(q, v, &inputs, self.path.phi(t), self.path.phi_rate(t))
+            }
+        }
     }
 
     /// Kinetic and potential energy (linear magnetics).
@@ -197,43 +301,57 @@ impl RigidSim {
         let kinetic = 0.5 * v.dot(&(self.mass * v))
             + 0.5 * self.p.polar_inertia() * omega * omega
             + mr * omega * (-v[0] * phi.sin() + v[1] * phi.cos());
-        let e2 = self.inputs.excitation * self.inputs.excitation;
-        let potential = 0.5 * q.dot(&((self.k_struct - self.k_mag * e2) * q));
+        let st = &self.int.state;
+        let c = self.coupling(&st.x.q, &st.x.v, &st.y, st.t);
+        let e = self.field(c.as_ref(), st.t);
+        let potential = 0.5 * q.dot(&((self.k_struct - self.k_mag * (e * e)) * q));
         (kinetic, potential)
     }
 
-    /// Residual of the 5 equations at (q, v, a), hub angle Θ; the gap closing in the Maxwell
-    /// law is the reason of an error.
-    fn residual_at(
-        &self,
-        q: &DVector<f64>,
-        v: &DVector<f64>,
-        a: &DVector<f64>,
-        theta: f64,
-        inputs: &Inputs,
-    ) -> Result<DVector<f64>, String> {
-        let omega = self.p.speed(inputs.f_grid) + v[SLOT];
-        let e2 = inputs.excitation * inputs.excitation;
+    /// Residual of the 5 equations of motion (and the 3 electrical ones) at (q, v, a, y, ẏ),
+    /// hub angle Θ, time t; the gap closing in the Maxwell law is the reason of an error.
+    fn residual_at(&self, at: &Point) -> Result<DVector<f64>, String> {
+        let (q, v, a, theta, t) = (&at.q, &at.v, &at.a, at.theta, at.t);
+        let c = self.coupling(q, v, &at.y, t);
+        let omega = self.p.speed(self.path.start.f_grid) + v[SLOT];
+        let e = self.field(c.as_ref(), t);
+        let e2 = e * e;
         let (q4, v4_, a4) = (v4(q), v4(v), v4(a));
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (theta + self.p.unbalance_angle).sin_cos();
         let fm = self
             .mag
-            .residual_force(&q4, theta, inputs.excitation)
+            .residual_force(&q4, theta, e)
             .map_err(|e| format!("rotor-stator contact: {e}"))?;
         let mut r4 =
             self.mass * a4 + (self.c_bearing + self.gyro * omega) * v4_ + (self.k_struct - self.k_mag * e2) * q4 - fm;
         r4[0] -= mr * (omega * omega * cs + a[SLOT] * sn);
         r4[1] -= mr * (omega * omega * sn - a[SLOT] * cs);
-        let rotor = self.p.polar_inertia() * a[SLOT] + mr * (-sn * a[0] + cs * a[1]) - inputs.t_hyd
-            + self.electrical_torque(q, v, inputs);
-        Ok(DVector::from_fn(N, |i, _| if i < 4 { r4[i] } else { rotor }))
+        let rotor = self.p.polar_inertia() * a[SLOT] + mr * (-sn * a[0] + cs * a[1]) - self.path.t_hyd(t)
+            + self.torque_at(q, v, c.as_ref(), t);
+        let m = self.m();
+        let mut r = DVector::from_fn(N + m, |i, _| if i < 4 { r4[i] } else { rotor });
+        if let Some(c) = &c {
+            for k in 0..m {
+                r[N + k] = at.yd[k] - c.eval.dx[k];
+            }
+        }
+        Ok(r)
     }
 
-    /// Tangent (M, C, K) of the residual (dense 5 × 5).
-    fn tangent(&self, q: &DVector<f64>, v: &DVector<f64>, theta: f64, inputs: &Inputs) -> [DMatrix<f64>; 3] {
+    /// Tangent (M, C, K) of the equations of motion (dense 5 × 5) at the field e (`paper_b`:
+    /// with the torque law's slopes in the rotor row).
+    fn tangent(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        theta: f64,
+        e: f64,
+        inputs: &Inputs,
+        phi: f64,
+    ) -> [DMatrix<f64>; 3] {
         let omega = self.p.speed(inputs.f_grid) + v[SLOT];
-        let e2 = inputs.excitation * inputs.excitation;
+        let e2 = e * e;
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (theta + self.p.unbalance_angle).sin_cos();
         let mut m = DMatrix::zeros(N, N);
@@ -259,12 +377,64 @@ impl RigidSim {
         }
         c[(0, SLOT)] -= 2.0 * mr * omega * cs;
         c[(1, SLOT)] -= 2.0 * mr * omega * sn;
-        if inputs.breaker {
+        if inputs.breaker && self.elec.is_none() {
             let law = self.law(inputs);
             c[(SLOT, SLOT)] = law.damping;
-            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(q[SLOT], law.pole_pairs));
+            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(q[SLOT] - phi / law.pole_pairs, law.pole_pairs));
         }
         [m, c, k]
+    }
+
+    /// The effective matrix of the stepper at `at` with coefficients `cf`: c_a M + c_v C + c_q K
+    /// on the columns of the accelerations, and with the salient-pole model the exact blocks of
+    /// its torque, pull and states (module doc).
+    fn effective(&self, at: &Point, cf: &Coefficients) -> Result<DMatrix<f64>, String> {
+        let c = self.coupling(&at.q, &at.v, &at.y, at.t);
+        let e = self.field(c.as_ref(), at.t);
+        let inputs = self.path.at(at.t);
+        let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, e, &inputs, self.path.phi(at.t));
+        let mech = m * cf.a + cc * cf.v + k * cf.q;
+        let Some(c) = c else { return Ok(mech) };
+        let n = N + M_EL;
+        let mut j = DMatrix::zeros(n, n);
+        j.view_mut((0, 0), (N, N)).copy_from(&mech);
+        let pp = self.p.pole_count as f64 / 2.0;
+        let ob = self
+            .elec
+            .as_ref()
+            .expect("coupling implies the model")
+            .machine
+            .bases
+            .mechanical_speed();
+        // rotor row: the torque's slopes
+        j[(SLOT, SLOT)] += c.torque_delta * pp * cf.q + c.torque_speed * cf.v;
+        for kk in 0..M_EL {
+            j[(SLOT, N + kk)] += c.torque_x[kk] * cf.y;
+        }
+        // lateral rows: ∂r/∂s = −K_m q − F_m(√s)/s (the shape and Maxwell loads scale with s)
+        if c.pull > 0.0 {
+            let q4 = v4(&at.q);
+            let fm = self
+                .mag
+                .residual_force(&q4, at.theta, e)
+                .map_err(|e| format!("rotor-stator contact: {e}"))?;
+            let g = -(self.k_mag * q4) - fm / c.pull;
+            for i in 0..4 {
+                j[(i, SLOT)] += g[i] * c.pull_delta * pp * cf.q;
+                for kk in 0..M_EL {
+                    j[(i, N + kk)] += g[i] * c.pull_x[kk] * cf.y;
+                }
+            }
+        }
+        // the electrical rows: R_x = ẋ − f(x, δ, Ω, …)
+        let jac = &c.jacobian;
+        for r in 0..M_EL {
+            j[(N + r, SLOT)] -= jac.f_delta[r] * pp * cf.q + jac.f_omega[r] / ob * cf.v;
+            for kk in 0..M_EL {
+                j[(N + r, N + kk)] = if r == kk { cf.yd } else { 0.0 } - jac.f_x[r][kk] * cf.y;
+            }
+        }
+        Ok(j)
     }
 
     /// Consistent acceleration: M(Θ) a = −R(q, v, 0).
@@ -308,12 +478,11 @@ impl Dynamics for RigidSim {
     }
 
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        self.residual_at(&at.q, &at.v, &at.a, at.theta, &self.inputs)
+        self.residual_at(at)
     }
 
     fn factorise(&mut self, at: &Point, c: &Coefficients) -> Result<(), String> {
-        let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, &self.inputs);
-        self.lu = Some((m * c.a + cc * c.v + k * c.q).lu());
+        self.lu = Some(self.effective(at, c)?.lu());
         Ok(())
     }
 
@@ -358,12 +527,29 @@ impl MachineSim for RigidSim {
     fn initialize(&mut self, t0: f64, inputs: &Inputs) -> Result<Vec<Notice>, SimError> {
         check_inputs(inputs)?;
         let mut notices = Vec::new();
-        self.int.state = State::zeros(N, 0);
+        self.int.state = State::zeros(N, self.m());
         self.int.state.t = t0;
         self.inputs = *inputs;
+        self.path = InputPath::held(*inputs, t0, 0.0);
         let omega_s = self.p.speed(inputs.f_grid);
         let law = self.law(inputs);
-        let synchronous = inputs.breaker && law.k_s != 0.0;
+        // the electrical side's start: its states and E_fd,0, and the load angle
+        let mut elec_start = None;
+        if let Some(e) = self.elec.as_mut() {
+            let (st, why) = e.start(inputs);
+            if let Some(why) = why {
+                notices.push(Notice {
+                    warning: true,
+                    text: format!("no synchronous operating point ({why}); starting synchronised and accelerating"),
+                });
+            }
+            self.int.state.y = DVector::from_column_slice(&st.x);
+            elec_start = Some(st);
+        }
+        let synchronous = match elec_start {
+            Some(st) => st.synchronous,
+            None => inputs.breaker && law.k_s != 0.0,
+        };
         let omega0 = if inputs.breaker {
             omega_s
         } else {
@@ -373,7 +559,11 @@ impl MachineSim for RigidSim {
         if self.settings.steady_start {
             let mut steady = inputs.t_hyd == 0.0;
             if synchronous {
-                match law.lead_for_torque(inputs.t_hyd) {
+                let lead = match elec_start {
+                    Some(st) => Ok(st.delta / (self.p.pole_count as f64 / 2.0)),
+                    None => law.lead_for_torque(inputs.t_hyd).map_err(|e| e.to_string()),
+                };
+                match lead {
                     Ok(psi) => {
                         self.int.state.x.q[SLOT] = psi;
                         steady = true;
@@ -383,7 +573,7 @@ impl MachineSim for RigidSim {
                         text: format!("no synchronous operating point ({e}); starting at rest"),
                     }),
                 }
-            } else if inputs.breaker && inputs.t_hyd != 0.0 {
+            } else if inputs.breaker && inputs.t_hyd != 0.0 && elec_start.is_none() {
                 notices.push(Notice {
                     warning: true,
                     text: format!(
@@ -393,7 +583,11 @@ impl MachineSim for RigidSim {
                 });
             }
             if steady && omega0 > 0.0 {
-                let growth = self.max_growth_rate_at(omega0, inputs.excitation);
+                // the field of the radial pull at the start
+                let st = &self.int.state;
+                let c = self.coupling(&st.x.q, &st.x.v, &st.y, t0);
+                let field = self.field(c.as_ref(), t0);
+                let growth = self.max_growth_rate_at(omega0, field);
                 if growth > 0.0 {
                     notices.push(Notice {
                         warning: true,
@@ -401,7 +595,7 @@ impl MachineSim for RigidSim {
                             "no steady periodic state: the machine is unstable at this operating point (growth rate {growth:.4e} 1/s); starting at rest"
                         ),
                     });
-                } else if let Some((q, v)) = self.periodic(omega0, inputs.excitation, &mut notices) {
+                } else if let Some((q, v)) = self.periodic(omega0, field, &mut notices) {
                     for i in 0..4 {
                         self.int.state.x.q[i] = q[i];
                         self.int.state.x.v[i] = v[i];
@@ -414,67 +608,89 @@ impl MachineSim for RigidSim {
                 }
             }
         }
+        let (theta, psi) = (self.int.state.theta, self.int.state.x.q[SLOT]);
+        self.phase.start(t0, theta, psi, inputs);
+        self.path.phi0 = self.phase.phi;
         self.set_acceleration()?;
         let o = self.outputs();
         crate::machine::initial_air_gap(o.airgap_min, o.airgap_min_angle, self.p.air_gap())?;
         Ok(notices)
     }
 
-    fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
+    fn step_with_rates(&mut self, h: f64, inputs: &Inputs, rates: &InputRates) -> Result<(), SimError> {
         check_inputs(inputs)?;
+        rates.check().map_err(SimError::Input)?;
         self.check_step(h)?;
         if inputs.f_grid != self.inputs.f_grid {
             // Ω is continuous: the slip takes the change of the field speed
             self.int.state.x.v[SLOT] += self.p.speed(self.inputs.f_grid) - self.p.speed(inputs.f_grid);
         }
+        let changed = *inputs != self.inputs;
         let excitation_changed = inputs.excitation != self.inputs.excitation;
         self.inputs = *inputs;
-        if excitation_changed {
-            // the matrices change: restart the acceleration consistently
+        let (t, theta, psi) = (self.int.state.t, self.int.state.theta, self.int.state.x.q[SLOT]);
+        let phi = self.phase.at_step(t, theta, psi, inputs);
+        self.path = InputPath {
+            start: *inputs,
+            rates: *rates,
+            t0: t,
+            phi0: phi,
+        };
+        if excitation_changed || (self.elec.is_some() && changed) {
+            // the matrices (paper_b) or the electrical rates changed: restart the rates
+            // consistently
             self.set_acceleration()?;
         }
-        self.advance(h)
+        let r = self.advance(h);
+        self.phase.phi = self.path.phi(self.int.state.t);
+        r
     }
 
     fn time(&self) -> f64 {
         self.int.state.t
     }
 
+    fn start_field(&self) -> f64 {
+        self.elec.map_or(0.0, |e| e.machine.efd0)
+    }
+
     fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
+        let st = &self.int.state;
+        let c = self.coupling(&st.x.q, &st.x.v, &st.y, st.t);
         super::arrays::rigid_array(
             which,
             &self.mag,
-            &v4(&self.int.state.x.q),
-            self.int.state.theta,
-            self.inputs.excitation,
+            &v4(&st.x.q),
+            st.theta,
+            self.field(c.as_ref(), st.t),
             out,
         );
     }
 
     fn outputs(&self) -> Outputs {
-        let e2 = self.inputs.excitation * self.inputs.excitation;
+        let st = &self.int.state;
+        let c = self.coupling(&st.x.q, &st.x.v, &st.y, st.t);
+        let e = self.field(c.as_ref(), st.t);
+        let e2 = e * e;
         let q = v4(&self.s().q);
         let v = v4(&self.s().v);
         let theta = self.angle();
         let load = self.k_struct * q + self.c_bearing * v;
         let fb = -load;
         let (upper, lower) = self.p.bearing_reactions(&load);
-        let fm = self
-            .mag
-            .force(&q, theta, self.inputs.excitation)
-            .unwrap_or_else(|_| self.k_mag * q * e2);
+        let fm = self.mag.force(&q, theta, e).unwrap_or_else(|_| self.k_mag * q * e2);
         let (gap_min, dir) = self.mag.min_gap(&q, theta);
         let omega = self.omega();
-        let t_el = self.electrical_torque(&self.s().q, &self.s().v, &self.inputs);
+        let t_el = self.torque_at(&st.x.q, &st.x.v, c.as_ref(), st.t);
         let pp = self.p.pole_count as f64 / 2.0;
-        Outputs {
+        let mut o = Outputs {
             shaft_x: q[0],
             shaft_y: q[1],
             shaft_theta_x: q[2],
             shaft_theta_y: q[3],
             speed: omega,
             angle: theta,
-            load_angle: pp * wrap_lead(self.s().q[SLOT], pp),
+            load_angle: pp * wrap_lead(self.s().q[SLOT] - self.path.phi(st.t) / pp, pp),
             bearing_fx: fb[0],
             bearing_fy: fb[1],
             ump_fx: fm[0],
@@ -492,20 +708,40 @@ impl MachineSim for RigidSim {
             bearing_lower_fy: lower[1],
             bearing_lower_load_angle: (-lower[1]).atan2(-lower[0]),
             ..Outputs::default()
+        };
+        if let (Some(el), Some(c)) = (&self.elec, &c) {
+            o.set_electrical(&el.machine.outputs(&Self::xel(&st.y), c));
         }
+        o
     }
 
     fn save(&self, w: &mut Writer) {
         self.int.save(w);
         self.inputs.save(w);
+        self.path.save(w);
+        self.phase.save(w);
+        w.f64(self.start_field());
     }
 
     fn load(&mut self, r: &mut Reader) -> Result<(), SimError> {
         let mut int = self.int.clone();
-        int.load(r, N, 0)?;
+        int.load(r, N, self.m())?;
         let inputs = Inputs::load(r)?;
+        let path = InputPath::load(r)?;
+        let mut phase = self.phase;
+        phase.load(r)?;
+        let efd0 = r.f64()?;
+        if !efd0.is_finite() {
+            return Err(SimError::State(crate::bytes::BytesError::Length));
+        }
         self.int = int;
         self.inputs = inputs;
+        self.path = path;
+        self.phase = phase;
+        if let Some(e) = self.elec.as_mut() {
+            e.machine.efd0 = efd0;
+        }
+        self.lu = None;
         Ok(())
     }
 
@@ -530,6 +766,18 @@ pub fn check_inputs(i: &Inputs) -> Result<(), SimError> {
     }
     if !i.t_hyd.is_finite() {
         return Err(SimError::Input(format!("T_hyd = {} N m must be finite", i.t_hyd)));
+    }
+    if !i.v_grid.is_finite() || i.v_grid < 0.0 {
+        return Err(SimError::Input(format!(
+            "V_grid = {} must be finite and >= 0",
+            i.v_grid
+        )));
+    }
+    if !i.grid_angle.is_finite() {
+        return Err(SimError::Input(format!(
+            "grid.angle = {} rad must be finite",
+            i.grid_angle
+        )));
     }
     Ok(())
 }

@@ -306,7 +306,8 @@ impl MachineSim for RigidTiltingPadSim {
         Ok(notices)
     }
 
-    fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
+    // holds the inputs over the step (the rates are for the machines with the electrical side)
+    fn step_with_rates(&mut self, h: f64, inputs: &Inputs, _rates: &InputRates) -> Result<(), SimError> {
         super::rigid::check_inputs(inputs)?;
         let old = self.inputs;
         self.set_inputs(inputs);

@@ -41,12 +41,25 @@
 //! the bearings' coefficient map (a step beyond it is discarded with the reason), the bearing
 //! outputs are the film's. Module doc of `sim::rim_nonlinear` for the physics.
 //!
+//! # The salient-pole model (`electrical.model = salient_pole`)
+//! The torque of the electrical model acts on the poles and its three states are first-order
+//! states of the same stepper; the radial pull scales with the model's air-gap flux. Forces,
+//! tangent and its bordered factorisation: `sim::rim::electrical`. The start puts the rim in
+//! equilibrium under the start's torque, with δ̄ at the electrical operating point
+//! (T_el = T_hyd), and the electrical states at their steady values.
+//!
 //! # Energy ledger
 //! The sim integrates the powers of [`Powers`] by the trapezoidal rule over every sub-step, so
-//! that E(t) − E(0) = ∫(P_hyd − P_el + P_def − P_diss) dt can be checked to integration
-//! accuracy ([`RimSim::energy`], [`RimSim::ledger`]); with the nonlinear laws P_diss includes
-//! the film's and E the Maxwell remainder's potential.
+//! that E(t) − E(0) = ∫(P_hyd − P_el + P_def − P_diss) dt + W_field can be checked to
+//! integration accuracy ([`RimSim::energy`], [`RimSim::ledger`]); with the nonlinear laws
+//! P_diss includes the film's and E the Maxwell remainder's potential. With the salient-pole
+//! model P_el = T_el Ω is the air-gap power (terminal power plus stator loss), E includes the
+//! radial law's potential at the current pull factor, (s − e²)V₁(u), and W_field = ∫ṡ V₁ dt
+//! is the work of the changing field on the radial deformation.
 
+mod electrical;
+
+use super::electrical::{ElectricalSide, GridPhase, InputPath};
 use super::*;
 use crate::bytes::{Reader, Writer};
 use crate::mechanics::electromech::wrap_lead;
@@ -54,6 +67,7 @@ use crate::mechanics::rim::pole::polar_basis;
 use crate::mechanics::rim::speed::{Drive, OperatingPointError, Powers, SpeedModel, SLOT};
 use crate::mechanics::rim::{dof, magnetic, static_instability, RimMatrices, RimModel, RimParams};
 use crate::sim::rim_nonlinear::RimNonlinear;
+use crate::solver::augmented::AugmentedLu;
 use crate::solver::bordered_banded::{BorderedLu, RingArrow};
 use crate::solver::genalpha::Kinematics;
 use crate::solver::stepper::{Coefficients, Point, Refactorisation};
@@ -69,6 +83,9 @@ pub struct Ledger {
     pub electrical: f64,
     pub deformation: f64,
     pub dissipated: f64,
+    /// ∫ṡ V₁ dt: the work of a changing pull factor on the radial deformation (salient-pole
+    /// model; 0 otherwise).
+    pub field: f64,
 }
 
 impl Ledger {
@@ -79,10 +96,17 @@ impl Ledger {
         self.dissipated += 0.5 * h * (p0.dissipated + p1.dissipated);
     }
 
-    /// Net work into the rotor, ∫(P_hyd − P_el + P_def − P_diss) dt.
+    /// Net work into the rotor, ∫(P_hyd − P_el + P_def − P_diss) dt + W_field.
     pub fn net(&self) -> f64 {
-        self.hydraulic - self.electrical + self.deformation - self.dissipated
+        self.hydraulic - self.electrical + self.deformation - self.dissipated + self.field
     }
+}
+
+/// The factorised tangent: the ring-arrow matrix alone, or bordered by the electrical states.
+#[derive(Clone, Debug)]
+enum Factor {
+    Ring(BorderedLu<f64>),
+    Bordered(AugmentedLu),
 }
 
 /// A steady periodic start: the static state (q, q̇) and the harmonics (order s, Ûₛ, frequency sΩ).
@@ -97,9 +121,20 @@ pub struct RimSim {
     inputs: Inputs,
     speed: SpeedModel,
     /// The factorised tangent of the stepper.
-    lu: Option<BorderedLu<f64>>,
+    lu: Option<Factor>,
     ledger: Ledger,
     powers: Powers,
+    /// (s, V₁) at the last accepted state (the field's work, [`Ledger::field`]).
+    pull: (f64, f64),
+    /// The salient-pole model (`None`: the `paper_b` law of the speed model).
+    elec: Option<ElectricalSide>,
+    /// The grid voltage angle against the frame (`sim::electrical`).
+    phase: GridPhase,
+    /// The inputs over the current (last) step.
+    path: InputPath,
+    /// The field the speed model's radial law is built at: the excitation (`paper_b`), or √s of
+    /// the start (salient pole; 0 unmagnetised).
+    field_base: f64,
     /// Tilting-pad bearings and the Maxwell law (`sim::rim_nonlinear`); inactive: all linear.
     nonlinear: Option<RimNonlinear>,
     /// The steady periodic start (static state, harmonics Ûₛ and their frequencies sΩ), when
@@ -112,6 +147,10 @@ fn sim_err(time: f64, e: impl std::fmt::Display) -> SimError {
         time,
         reason: e.to_string(),
     }
+}
+
+fn pole_pairs_of(poles: &usize) -> f64 {
+    *poles as f64 / 2.0
 }
 
 /// Reference speed of the geometric split: the grid speed, or 50 Hz's at f_grid = 0.
@@ -129,6 +168,7 @@ impl RimSim {
     pub fn new(p: RimParams, settings: SolverSettings) -> Result<Self, SimError> {
         let model = RimModel::new(p);
         let n = model.ndof();
+        let model_p_poles = model.p.pole_count;
         let inputs = Inputs::default();
         let speed = SpeedModel::new(&model, inputs.excitation, reference_speed(&model.p, inputs.f_grid))
             .map_err(|e| sim_err(0.0, e))?;
@@ -141,10 +181,35 @@ impl RimSim {
             lu: None,
             ledger: Ledger::default(),
             powers: Powers::default(),
+            pull: (1.0, 0.0),
             // the Maxwell law needs no more than the parameters; bearings come by with_nonlinear
             nonlinear: Some(RimNonlinear::new(Vec::new())),
             periodic: None,
+            elec: None,
+            phase: GridPhase {
+                use_angle: false,
+                rated_frequency: 50.0,
+                pole_pairs: pole_pairs_of(&model_p_poles),
+                offset: 0.0,
+                phi: 0.0,
+            },
+            path: InputPath::held(inputs, 0.0, 0.0),
+            field_base: inputs.excitation,
         })
+    }
+
+    /// Drive the rotor by the salient-pole model (`Some`) instead of the `paper_b` law, with
+    /// the grid angle settings `phase`.
+    pub fn with_electrical(mut self, elec: Option<ElectricalSide>, phase: GridPhase) -> Self {
+        self.elec = elec;
+        self.phase = phase;
+        self.int.state = State::zeros(self.model.ndof(), self.m());
+        self
+    }
+
+    /// The electrical side, when the salient-pole model drives the rotor.
+    pub fn electrical(&self) -> Option<&ElectricalSide> {
+        self.elec.as_ref()
     }
 
     /// Add the nonlinear loads (tilting-pad bearings on the hub, Maxwell law).
@@ -177,7 +242,7 @@ impl RimSim {
                     v,
                     theta,
                     d.omega_s + v[SLOT],
-                    self.speed.excitation,
+                    self.field_of(d),
                     tangent,
                 )
                 .map(Some),
@@ -211,12 +276,28 @@ impl RimSim {
         pw
     }
 
+    /// The outputs at the current state (the active bearing law's forces, the electrical
+    /// model's quantities).
+    pub fn outputs_now(&self) -> Outputs {
+        let st = &self.int.state;
+        self.outputs_at_state(&st.x.q, &st.x.v, &st.y, st.theta, st.t)
+    }
+
     /// The outputs at the hub-frame state (q, q̇) and hub angle Θ, at the current inputs (the
-    /// active bearing law's forces).
+    /// electrical states of the current state).
     pub fn outputs_at(&self, q: &DVector<f64>, v: &DVector<f64>, theta: f64) -> Outputs {
-        let mut o = rim_outputs(&self.model, &self.speed, q, v, theta, &self.inputs);
+        let st = &self.int.state;
+        self.outputs_at_state(q, v, &st.y, theta, st.t)
+    }
+
+    fn outputs_at_state(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, theta: f64, t: f64) -> Outputs {
+        let (d, c) = self.drive_at(q, v, y, t);
+        let mut o = rim_outputs(&self.model, &self.speed, q, v, theta, &d, self.field_of(&d));
         if let Some(nl) = self.active_nonlinear() {
             nl.patch_outputs(q, v, theta, o.speed, &mut o);
+        }
+        if let (Some(el), Some(c)) = (&self.elec, &c) {
+            o.set_electrical(&el.machine.outputs(&[y[0], y[1], y[2]], c));
         }
         o
     }
@@ -253,12 +334,10 @@ impl RimSim {
         &self.inputs
     }
 
-    fn drive(&self, inputs: &Inputs) -> Drive {
-        Drive {
-            omega_s: self.model.p.speed(inputs.f_grid),
-            t_hyd: inputs.t_hyd,
-            breaker: inputs.breaker,
-        }
+    /// The drive at the current state.
+    fn drive_now(&self) -> Drive {
+        let st = &self.int.state;
+        self.drive_at(&st.x.q, &st.x.v, &st.y, st.t).0
     }
 
     /// Rotor speed Ω [rad/s].
@@ -280,18 +359,20 @@ impl RimSim {
     /// ([`RimNonlinear::maxwell_energy`]).
     pub fn energy(&self) -> (f64, f64) {
         let ws = self.model.p.speed(self.inputs.f_grid);
+        let st = &self.int.state;
+        let d = self.drive_now();
         let maxwell = match self.active_nonlinear() {
-            Some(_) => RimNonlinear::maxwell_energy(
-                &self.model.p,
-                &self.int.state.x.q,
-                self.int.state.theta,
-                self.speed.excitation,
-            ),
+            Some(_) => RimNonlinear::maxwell_energy(&self.model.p, &st.x.q, st.theta, self.field_of(&d)),
             None => 0.0,
         };
+        // the radial law at the current pull factor: (s − e²)V₁ beyond the model's own
+        let field = self
+            .speed
+            .pull_change(&d)
+            .map_or(0.0, |ds| ds * self.speed.pull_potential(&st.x.q, st.theta));
         (
-            self.speed.kinetic_energy(&self.int.state.x.q, &self.int.state.x.v, ws),
-            self.speed.potential_energy(&self.int.state.x.q, self.int.state.theta) + maxwell,
+            self.speed.kinetic_energy(&st.x.q, &st.x.v, ws),
+            self.speed.potential_energy(&st.x.q, st.theta) + maxwell + field,
         )
     }
 
@@ -318,12 +399,7 @@ impl RimSim {
         self.int.state.x.q = q;
         self.int.state.x.v = v;
         self.set_acceleration()?;
-        self.powers = self.powers_at(
-            &self.int.state.x.q,
-            &self.int.state.x.v,
-            self.int.state.theta,
-            &self.drive(&self.inputs),
-        );
+        self.reset_powers();
         Ok(())
     }
 
@@ -350,12 +426,23 @@ impl RimSim {
             .map_err(|e| sim_err(self.int.state.t, e))
     }
 
-    fn rebuild(&mut self, excitation: f64, f_grid: f64) -> Result<(), SimError> {
+    /// Build the speed model with its radial law at the field `field` (the excitation, or √s of
+    /// the salient-pole start).
+    fn rebuild(&mut self, field: f64, f_grid: f64) -> Result<(), SimError> {
         let omega_ref = reference_speed(&self.model.p, f_grid);
-        self.speed = SpeedModel::new(&self.model, excitation, omega_ref).map_err(|e| sim_err(self.int.state.t, e))?;
+        self.speed = SpeedModel::new(&self.model, field, omega_ref).map_err(|e| sim_err(self.int.state.t, e))?;
+        self.field_base = field;
         self.lu = None;
         self.int.stepper.invalidate();
         Ok(())
+    }
+
+    /// The powers and the pull state at the current state (the ledger's start values).
+    fn reset_powers(&mut self) {
+        let st = &self.int.state;
+        let d = self.drive_now();
+        self.powers = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
+        self.pull = self.pull_state(&st.x.q, &st.x.v, &st.y, st.theta, st.t);
     }
 
     /// The acceleration consistent with (q, q̇): M a = −R(q, q̇, 0) + state force
@@ -427,21 +514,37 @@ impl Dynamics for RimSim {
     }
 
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        let d = self.drive(&self.inputs);
-        self.full_residual(&at.q, &at.v, &at.a, at.theta, &d)
+        let (d, c) = self.drive_at(&at.q, &at.v, &at.y, at.t);
+        let r = self.full_residual(&at.q, &at.v, &at.a, at.theta, &d)?;
+        match c {
+            None => Ok(r),
+            Some(c) => {
+                let n = r.len();
+                let mut full = DVector::zeros(n + electrical::M_EL);
+                full.rows_mut(0, n).copy_from(&r);
+                Self::electrical_rows(&mut full, n, &at.yd, &c);
+                Ok(full)
+            }
+        }
     }
 
     fn factorise(&mut self, at: &Point, c: &Coefficients) -> Result<(), String> {
-        let d = self.drive(&self.inputs);
+        let (d, cp) = self.drive_at(&at.q, &at.v, &at.y, at.t);
         let mut eff = self.speed.effective(&at.q, &at.v, &at.a, &d, [c.a, c.v, c.q]);
         // the state force's tangent: −c_q ∂R/∂q − c_v ∂R/∂q̇, rotor columns included
         self.state_force(&at.q, &at.v, at.theta, &d, Some((&mut eff, c.q, c.v, true)))?;
-        self.lu = Some(BorderedLu::new(&eff).map_err(|e| format!("effective matrix: {e}"))?);
+        self.lu = Some(match cp {
+            None => Factor::Ring(BorderedLu::new(&eff).map_err(|e| format!("effective matrix: {e}"))?),
+            Some(cp) => Factor::Bordered(self.factorise_bordered(at, c, eff, &cp)?),
+        });
         Ok(())
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
-        Ok(self.lu.as_ref().ok_or("no factorised tangent")?.solve(r))
+        Ok(match self.lu.as_ref().ok_or("no factorised tangent")? {
+            Factor::Ring(lu) => lu.solve(r),
+            Factor::Bordered(lu) => Self::solve_bordered(lu, r),
+        })
     }
 
     fn admissible(&mut self, s: &State) -> Result<(), String> {
@@ -463,11 +566,18 @@ impl Dynamics for RimSim {
         Some((omega, omega.abs().max(self.speed.omega_ref)))
     }
 
-    /// The energy ledger: the powers at the new state, integrated by the trapezoidal rule.
+    /// The energy ledger: the powers at the new state, integrated by the trapezoidal rule
+    /// (the field's work by ½(V₁₀ + V₁₁)(s₁ − s₀), the same rule in s).
     fn accepted(&mut self, h: f64, _from: &State, to: &State) {
-        let p1 = self.powers_at(&to.x.q, &to.x.v, to.theta, &self.drive(&self.inputs));
+        let (d, _) = self.drive_at(&to.x.q, &to.x.v, &to.y, to.t);
+        let p1 = self.powers_at(&to.x.q, &to.x.v, to.theta, &d);
         self.ledger.add(h, &self.powers, &p1);
         self.powers = p1;
+        if self.elec.is_some() {
+            let pull1 = self.pull_state(&to.x.q, &to.x.v, &to.y, to.theta, to.t);
+            self.ledger.field += 0.5 * (self.pull.1 + pull1.1) * (pull1.0 - self.pull.0);
+            self.pull = pull1;
+        }
     }
 }
 
@@ -489,13 +599,41 @@ impl MachineSim for RimSim {
     fn initialize(&mut self, t0: f64, inputs: &Inputs) -> Result<Vec<Notice>, SimError> {
         rigid::check_inputs(inputs)?;
         let mut notices = Vec::new();
+        let (n, m) = (self.model.ndof(), self.m());
+        self.int.state = State::zeros(n, m);
         self.int.state.t = t0;
         self.int.state.theta = 0.0;
         self.inputs = *inputs;
-        self.rebuild(inputs.excitation, inputs.f_grid)?;
+        self.path = InputPath::held(*inputs, t0, 0.0);
+        // the electrical start: states, E_fd,0, the load angle and the field of the pull
+        let mut elec_start = None;
+        let mut field = inputs.excitation;
+        if let Some(e) = self.elec.as_mut() {
+            let (st, why) = e.start(inputs);
+            if let Some(why) = why {
+                notices.push(Notice {
+                    warning: true,
+                    text: format!("no synchronous operating point ({why}); starting synchronised and accelerating"),
+                });
+            }
+            self.int.state.y = DVector::from_column_slice(&st.x);
+            let c = e.machine.couple(
+                &st.x,
+                &crate::electrical::Terminal {
+                    delta: st.delta,
+                    speed: self.model.p.speed(inputs.f_grid),
+                    excitation: inputs.excitation,
+                    v_grid: inputs.v_grid,
+                    f_grid: inputs.f_grid,
+                    breaker: inputs.breaker,
+                },
+            );
+            field = c.pull.sqrt();
+            elec_start = Some((st, c));
+        }
+        self.rebuild(field, inputs.f_grid)?;
         self.ledger = Ledger::default();
-        let n = self.model.ndof();
-        let d = self.drive(inputs);
+        let d = Drive::law(self.model.p.speed(inputs.f_grid), inputs.t_hyd, inputs.breaker);
         let omega0 = if inputs.breaker {
             d.omega_s
         } else {
@@ -510,12 +648,7 @@ impl MachineSim for RimSim {
         let nl = self.active_nonlinear().cloned();
         let pads = nl.as_ref().is_some_and(|n| !n.bearings.is_empty());
         if self.settings.steady_start {
-            let negative = static_instability(
-                &self
-                    .model
-                    .matrices(omega0, inputs.excitation)
-                    .map_err(|e| sim_err(t0, e))?,
-            );
+            let negative = static_instability(&self.model.matrices(omega0, field).map_err(|e| sim_err(t0, e))?);
             if negative > 0 && pads {
                 return Err(refuse(format!(
                     "tilting-pad bearings: the machine is statically unstable at this operating point ({negative} negative stiffness directions with the bearings' centre stiffness {:.4e} N/m)",
@@ -526,37 +659,59 @@ impl MachineSim for RimSim {
                     "no steady periodic state: the machine is statically unstable at this operating point ({negative} negative stiffness directions); starting at rest"
                 ));
             } else {
-                let synchronous = self.speed.synchronising(&d);
+                // the salient-pole start: a linear per-pole law with the model's stiffness,
+                // its lead shifted to δ̄ = δ₀ afterwards (sim::rim::electrical)
+                let mut shift = 0.0;
+                let mut speed = self.speed.clone();
+                let synchronous = match &elec_start {
+                    Some((st, c)) if st.synchronous => match self.electrical_synchronous_point(&d, st.delta, c) {
+                        Ok((lin, sh)) => {
+                            speed = lin;
+                            shift = sh;
+                            true
+                        }
+                        Err(e) => {
+                            warn(format!(
+                                "no synchronous operating point ({e}); starting synchronised and accelerating"
+                            ));
+                            false
+                        }
+                    },
+                    Some(_) => false,
+                    None => self.speed.synchronising(&d),
+                };
                 let start = if synchronous {
-                    self.speed
+                    speed
                         .synchronous_point(&d)
                         .map(|q| (q, self.int.state.x.v.clone(), DVector::zeros(n)))
                 } else {
-                    if inputs.breaker && d.t_hyd != 0.0 {
+                    if inputs.breaker && d.t_hyd != 0.0 && elec_start.is_none() {
                         warn(format!(
                             "{}; starting synchronised and accelerating",
                             OperatingPointError::NoSynchronisingTorque(d.t_hyd)
                         ));
                     }
-                    self.speed.accelerating_point(&d, omega0).map(|[q, v, a]| (q, v, a))
+                    speed.accelerating_point(&d, omega0).map(|[q, v, a]| (q, v, a))
                 };
                 match start {
                     Ok((q, v, a)) => {
                         let steady = a[SLOT] == 0.0;
                         // the nonlinear laws: Newton about the linear start (rim_nonlinear)
-                        let (q, v, a, extra) = match &nl {
+                        let (mut q, v, a, extra) = match &nl {
                             Some(nl) => {
                                 let st = nl
-                                    .speed_start(&self.model, &self.speed, &d, q, v, a, synchronous)
+                                    .speed_start(&self.model, &speed, &d, q, v, a, synchronous)
                                     .map_err(refuse)?;
                                 (st.q, st.v, st.a, Some((st.k_extra, st.c_extra)))
                             }
                             None => (q, v, a, None),
                         };
+                        q[SLOT] += shift;
                         self.int.state.x = Kinematics { q, v, a };
                         // accelerating: the quasi-steady response is kept for `orbit`, not added
                         if omega0 != 0.0 {
-                            if let Err(e) = self.periodic(&d, extra.as_ref().map(|(k, c)| (k, c)), steady) {
+                            let dp = self.drive_now();
+                            if let Err(e) = self.periodic(&dp, extra.as_ref().map(|(k, c)| (k, c)), steady) {
                                 if steady {
                                     warn(format!(
                                         "no steady periodic state ({e}); starting from the static state"
@@ -569,15 +724,19 @@ impl MachineSim for RimSim {
                 }
             }
         }
+        let (theta, psi) = (self.int.state.theta, self.int.state.x.q[SLOT]);
+        self.phase.start(t0, theta, psi, inputs);
+        self.path.phi0 = self.phase.phi;
         self.set_acceleration()?;
-        self.powers = self.powers_at(&self.int.state.x.q, &self.int.state.x.v, self.int.state.theta, &d);
+        self.reset_powers();
         let (o, p) = (self.outputs(), &self.model.p);
         crate::machine::initial_air_gap(o.airgap_min, o.airgap_min_angle, p.stator_radius - p.pole_face_radius)?;
         Ok(notices)
     }
 
-    fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
+    fn step_with_rates(&mut self, h: f64, inputs: &Inputs, rates: &InputRates) -> Result<(), SimError> {
         rigid::check_inputs(inputs)?;
+        rates.check().map_err(SimError::Input)?;
         self.check_step(h)?;
         if inputs.f_grid != self.inputs.f_grid {
             // Ω is continuous: the slip takes the change of the field speed
@@ -585,25 +744,54 @@ impl MachineSim for RimSim {
             self.int.state.x.v[SLOT] += p.speed(self.inputs.f_grid) - p.speed(inputs.f_grid);
         }
         let excitation_changed = inputs.excitation != self.inputs.excitation;
+        let was_magnetised = self.inputs.excitation != 0.0;
         self.inputs = *inputs;
-        if excitation_changed {
-            self.rebuild(inputs.excitation, inputs.f_grid)?;
-            self.set_acceleration()?;
+        let (t, theta, psi) = (self.int.state.t, self.int.state.theta, self.int.state.x.q[SLOT]);
+        let phi = self.phase.at_step(t, theta, psi, inputs);
+        self.path = InputPath {
+            start: *inputs,
+            rates: *rates,
+            t0: t,
+            phi0: phi,
+        };
+        match &self.elec {
+            None if excitation_changed => {
+                self.rebuild(inputs.excitation, inputs.f_grid)?;
+                self.set_acceleration()?;
+            }
+            None => {}
+            Some(_) => {
+                // the field changes E_fd only; the unmagnetised machine has no magnetic force
+                // at all (the speed model's radial law rebuilt at 0, and back)
+                if (inputs.excitation != 0.0) != was_magnetised {
+                    let st = &self.int.state;
+                    let s = self.coupling(&st.x.q, &st.x.v, &st.y, t).map_or(0.0, |c| c.pull);
+                    self.rebuild(s.sqrt(), inputs.f_grid)?;
+                    self.set_acceleration()?;
+                }
+                self.consistent_electrical_rates();
+            }
         }
-        let d = self.drive(inputs);
-        self.powers = self.powers_at(&self.int.state.x.q, &self.int.state.x.v, self.int.state.theta, &d);
-        self.advance(h)
+        self.reset_powers();
+        let r = self.advance(h);
+        self.phase.phi = self.path.phi(self.int.state.t);
+        r
     }
 
     fn time(&self) -> f64 {
         self.int.state.t
     }
 
+    fn start_field(&self) -> f64 {
+        self.elec.map_or(0.0, |e| e.machine.efd0)
+    }
+
     fn outputs(&self) -> Outputs {
-        self.outputs_at(&self.int.state.x.q, &self.int.state.x.v, self.int.state.theta)
+        self.outputs_now()
     }
 
     fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
+        let d = self.drive_now();
         super::arrays::rim_array(
             which,
             &self.model,
@@ -611,7 +799,8 @@ impl MachineSim for RimSim {
             &self.int.state.x.q,
             &self.int.state.x.v,
             self.int.state.theta,
-            &self.inputs,
+            &d,
+            self.field_of(&d),
             out,
         );
     }
@@ -621,35 +810,52 @@ impl MachineSim for RimSim {
         self.inputs.save(w);
         w.f64(self.speed.omega_ref);
         let l = &self.ledger;
-        w.f64s(&[l.hydraulic, l.electrical, l.deformation, l.dissipated]);
+        w.f64s(&[l.hydraulic, l.electrical, l.deformation, l.dissipated, l.field]);
+        self.path.save(w);
+        self.phase.save(w);
+        w.f64s(&[self.start_field(), self.field_base, self.pull.0, self.pull.1]);
     }
 
     fn load(&mut self, r: &mut Reader) -> Result<(), SimError> {
         let mut int = self.int.clone();
-        int.load(r, self.model.ndof(), 0)?;
+        int.load(r, self.model.ndof(), self.m())?;
         let inputs = Inputs::load(r)?;
         let omega_ref = r.f64()?;
         let l = r.f64s()?;
-        if l.len() != 4 {
-            return Err(SimError::State(crate::bytes::BytesError::Length));
+        let path = InputPath::load(r)?;
+        let mut phase = self.phase;
+        phase.load(r)?;
+        let e = r.f64s()?;
+        let bad = || SimError::State(crate::bytes::BytesError::Length);
+        if l.len() != 5
+            || e.len() != 4
+            || !e.iter().chain(&l).all(|x| x.is_finite())
+            || omega_ref.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
+        {
+            return Err(bad());
         }
-        self.speed = SpeedModel::new(&self.model, inputs.excitation, omega_ref).map_err(|e| sim_err(int.state.t, e))?;
+        self.speed = SpeedModel::new(&self.model, e[1], omega_ref).map_err(|er| sim_err(int.state.t, er))?;
+        self.field_base = e[1];
         self.lu = None;
         self.periodic = None;
         self.int = int;
         self.inputs = inputs;
+        self.path = path;
+        self.phase = phase;
+        if let Some(el) = self.elec.as_mut() {
+            el.machine.efd0 = e[0];
+        }
         self.ledger = Ledger {
             hydraulic: l[0],
             electrical: l[1],
             deformation: l[2],
             dissipated: l[3],
+            field: l[4],
         };
-        self.powers = self.powers_at(
-            &self.int.state.x.q,
-            &self.int.state.x.v,
-            self.int.state.theta,
-            &self.drive(&inputs),
-        );
+        let st = &self.int.state;
+        let d = self.drive_now();
+        self.powers = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
+        self.pull = (e[2], e[3]);
         Ok(())
     }
 
@@ -668,6 +874,13 @@ pub fn build_rim(
     settings: SolverSettings,
 ) -> Result<RimSim, SimError> {
     let mut p = RimParams::from_values(values)?.with_shapes(&machine.shapes);
+    let elec = ElectricalSide::from_values(values, p.pole_count)?;
+    if elec.is_some() {
+        // the salient-pole model replaces the paper_b tangential law (its parameters ignored)
+        p.mag_k_tangential = 0.0;
+        p.mag_c_tangential = 0.0;
+    }
+    let phase = GridPhase::from_values(values, p.pole_count as f64)?;
     let omega_ref = p.speed(Inputs::default().f_grid);
     let bearings = if p.tilting_pad {
         let b = super::rim_nonlinear::build_bearings(values, machine, omega_ref)?;
@@ -678,37 +891,36 @@ pub fn build_rim(
     } else {
         Vec::new()
     };
-    Ok(RimSim::new(p, settings)?.with_nonlinear(RimNonlinear::new(bearings)))
+    Ok(RimSim::new(p, settings)?
+        .with_nonlinear(RimNonlinear::new(bearings))
+        .with_electrical(elec, phase))
 }
 
-/// Outputs of the flexible-rim machine for the hub-frame state (q, q̇) at hub angle Θ.
+/// Outputs of the flexible-rim machine for the hub-frame state (q, q̇) at hub angle Θ, with
+/// the drive `d` (its tangential forces) and the field of the radial pull relative to
+/// `magnetic.flux_density`.
 pub fn rim_outputs(
     model: &RimModel,
     speed: &SpeedModel,
     u: &DVector<f64>,
     v: &DVector<f64>,
     angle: f64,
-    inputs: &Inputs,
+    d: &Drive,
+    field: f64,
 ) -> Outputs {
     let p = &model.p;
-    let omega_s = p.speed(inputs.f_grid);
-    let omega = omega_s + v[SLOT];
-    let d = Drive {
-        omega_s,
-        t_hyd: inputs.t_hyd,
-        breaker: inputs.breaker,
-    };
+    let omega = d.omega_s + v[SLOT];
     let (c, s) = (angle.cos(), angle.sin());
     let rot = |a: f64, b: f64| (c * a - s * b, s * a + c * b);
     let (xb, yb) = rot(u[dof::XI], u[dof::ETA]);
     // stator-frame hub velocity R(Θ)(ḣ + Ω S h)
     let (vx, vy) = rot(v[dof::XI] - omega * u[dof::ETA], v[dof::ETA] + omega * u[dof::XI]);
-    let tangential = speed.tangential_forces(u, v, &d);
+    let tangential = speed.tangential_forces(u, v, d);
     let gaps = magnetic::gaps(p, u.as_slice(), angle);
     let (mut fx, mut fy) = (0.0, 0.0);
     for (j, (gap, _)) in gaps.iter().enumerate() {
         let (er, et) = polar_basis(magnetic::pole_angle(p, j));
-        let fr = magnetic::radial_force(p, *gap, inputs.excitation);
+        let fr = magnetic::radial_force(p, *gap, field);
         fx += fr * er[0] + tangential[j] * et[0];
         fy += fr * er[1] + tangential[j] * et[1];
     }

@@ -123,17 +123,30 @@ impl Plant {
         let governor = Governor::new(&resolve_params(Governor::info(), &cfg.governor)?)?;
         let grid = Grid::new(&resolve_params(Grid::info(), &cfg.grid)?)?;
         let w0 = turbine.rated_speed;
-        // gate for p0 at rated speed, unit head: P = A_t (g − q_nl) (no head loss)
-        let p_pu = cfg.p0 / turbine.rated_power;
-        let g0 = turbine.steady_gate(p_pu);
-        let t0 = cfg.p0 / w0;
-        let gen_inputs = Inputs {
+        // the turbine supplies the air-gap power T_el Ω = P_el + stator loss: the torque for
+        // P_el = p0 by fixed-point iteration on the loss (it changes by parts per million of
+        // p0 per pass; the bound is STUDY_START_ITERATIONS)
+        let mut gen = sim::build(&cfg.machine, &cfg.machine_values)?;
+        let mut gen_inputs = Inputs {
             f_grid: grid.f0,
-            t_hyd: t0,
+            t_hyd: cfg.p0 / w0,
             ..Default::default()
         };
-        let mut gen = sim::build(&cfg.machine, &cfg.machine_values)?;
         gen.initialize(0.0, &gen_inputs)?;
+        for _ in 0..crate::limits::STUDY_START_ITERATIONS {
+            let o = gen.outputs();
+            let loss = o.t_el * o.speed - o.p_el;
+            let t0 = (cfg.p0 + loss) / w0;
+            if (t0 - gen_inputs.t_hyd).abs() <= 1e-12 * t0.abs() {
+                break;
+            }
+            gen_inputs.t_hyd = t0;
+            gen.initialize(0.0, &gen_inputs)?;
+        }
+        // gate for the air-gap power at rated speed, unit head: P = A_t (g − q_nl) (no head
+        // loss)
+        let p_pu = gen_inputs.t_hyd * w0 / turbine.rated_power;
+        let g0 = turbine.steady_gate(p_pu);
         let tur_u = [g0, w0];
         let gov_u = [w0, g0];
         let max_step = cfg

@@ -17,28 +17,15 @@ use frequency_regulation::Config;
 ///   T_g = 0.5 s, VELM = 0.2 /s);
 /// - an isolated grid: the generator is the only regulating unit; aggregated inertia of the
 ///   rest H = 4 s and load damping D = 1 on 100 MW; the load steps by 10 MW (0.1 pu) at t = 5 s;
-/// - damper windings: Paper B gives none (`magnetic.c_tangential` = 0 in the preset), the thesis
-///   calls the tangential motion "strongly damped" (ch. 4.4); the study assumes a damping ratio
-///   ζ = 0.3 of the rotor swinging against the stator field, c_t = 2ζ√(K_s J)/(n R_p²) with
-///   K_s = n k_mt R_p² and J the rotor's polar inertia;
+/// - the default machine as it is (`prototype`: the salient-pole model with its damper
+///   circuits, constant field: `excitation` = 1, no voltage regulator) — no study-only damper;
+///   the turbine supplies the air-gap power, P_el plus the stator loss, so the plant starts
+///   balanced (P_el = load);
 /// - a residual unbalance of balance grade G 6.3 (ISO 21940-11): 221 kg m, as 50.2 kg at 4.40 m
 ///   (the demo's), so that the bearing force has something to show.
 pub fn frequency_regulation_config() -> Config {
     let machine = Machine::load("prototype", None).expect("preset");
     let mut mv = machine.resolved_values();
-    let p = crate::mechanics::rim::RimParams::from_values(&mv).expect("preset is valid");
-    let j = crate::mechanics::rim::speed::SpeedModel::new(
-        &crate::mechanics::rim::assembly::RimModel::new(p.clone()),
-        1.0,
-        0.0,
-    )
-    .expect("model builds")
-    .polar_inertia();
-    let n = p.pole_count as f64;
-    let rp = p.pole_face_radius;
-    let k_s = n * p.mag_k_tangential * rp * rp;
-    let zeta = 0.3;
-    mv.set("magnetic.c_tangential", 2.0 * zeta * (k_s * j).sqrt() / (n * rp * rp));
     mv.set("unbalance.mass", 50.2);
     mv.set("unbalance.radius", 4.40);
     let w0 = 4.0 * std::f64::consts::PI * 50.0 / mv.0["pole.count"];

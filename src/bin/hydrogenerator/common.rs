@@ -97,6 +97,21 @@ impl MachineArgs {
             values.set(k, x);
         }
         machine.validate(&values).map_err(|e| e.to_string())?;
+        // the parameters the electrical model does not use (salient_pole: the paper_b law's)
+        if let Ok(model) = hydrogenerator::sim::electrical::model_of(&values) {
+            for name in model.ignored_parameters() {
+                if self
+                    .sets
+                    .iter()
+                    .any(|kv| kv.split_once('=').is_some_and(|(k, _)| k == *name))
+                {
+                    eprintln!(
+                        "warning: --set {name} does not apply with electrical.model = {}; it is ignored",
+                        model.label()
+                    );
+                }
+            }
+        }
         Ok(Resolved {
             machine,
             values,

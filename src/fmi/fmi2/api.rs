@@ -563,17 +563,25 @@ pub unsafe fn get_directional_derivative(c: fmi2Component) -> fmi2Status {
     }
 }
 
+/// `fmi2SetRealInputDerivatives`.
+///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn set_real_input_derivatives(c: fmi2Component) -> fmi2Status {
+pub unsafe fn set_real_input_derivatives(
+    c: fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    order: *const i32,
+    value: *const f64,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        not_provided(
-            c,
-            "fmi2SetRealInputDerivatives",
-            mask::SET_INPUT_DERIVATIVES,
-            "input derivatives are not supported (canInterpolateInputs=false)",
-        )
+        call(c, "fmi2SetRealInputDerivatives", |i| {
+            let vr = slice(vr, n, "vr")?;
+            let order = slice(order, n, "order")?;
+            let value = slice(value, n, "value")?;
+            i.set_input_derivatives(vr, order, value)
+        })
     }
 }
 

@@ -373,13 +373,13 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _nvr: size_t,
-                _order: *const fmi2Integer,
-                _value: *const fmi2Real,
+                vr: *const fmi2ValueReference,
+                nvr: size_t,
+                order: *const fmi2Integer,
+                value: *const fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: host arguments under the FMI pointer rules (module docs).
-                unsafe { api::set_real_input_derivatives(c) }
+                unsafe { api::set_real_input_derivatives(c, vr, nvr, order, value) }
             }
 
             /// # Safety

@@ -374,6 +374,41 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// `fmi2SetRealInputDerivatives`: the derivatives `values[k]` of order `orders[k]` of the
+    /// real inputs `vrs[k]` (FMI 2.0 section 4.2.1: with respect to the start of the next
+    /// communication step; order 0 is not allowed).
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Outcome {
+        let function = "fmi2SetRealInputDerivatives";
+        self.check_state(function, mask::SET_INPUT_DERIVATIVES)?;
+        if !self.prepared.desc.capabilities.can_interpolate_inputs {
+            return Err(FmiError::Unsupported(
+                "input derivatives are not supported (canInterpolateInputs=false)".into(),
+            ));
+        }
+        for (k, vr) in vrs.iter().enumerate() {
+            let i = self.var(BaseType::Real, *vr)?;
+            let v = self.def(i);
+            if v.causality != Causality::Input {
+                return err(format!(
+                    "'{}' has causality {}: derivatives can be set for real inputs only",
+                    v.name,
+                    v.causality.as_str()
+                ));
+            }
+            if orders[k] < 1 {
+                return err(format!(
+                    "derivative order {} of '{}': the order must be at least 1 (0 is not allowed)",
+                    orders[k], v.name
+                ));
+            }
+            if !values[k].is_finite() {
+                return err(format!("derivative {} of '{}' is not finite", values[k], v.name));
+            }
+            self.model.set_input_derivative(i, orders[k], values[k])?;
+        }
+        Ok(Status::Ok)
+    }
+
     // ---- life cycle ----------------------------------------------------------------------
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {

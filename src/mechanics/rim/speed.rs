@@ -85,7 +85,7 @@ use num_complex::Complex64;
 /// The rotor slot: q = ψ (lead over the field), q̇ = Ω − ω_s, q̈ = Ω̇.
 pub const SLOT: usize = dof::TWIST;
 
-/// The electrical side of the machine over a step.
+/// The electrical side of the machine at one point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drive {
     /// Stator field speed ω_s = 4π f_grid / n [rad/s].
@@ -93,6 +93,49 @@ pub struct Drive {
     /// Turbine torque [N m].
     pub t_hyd: f64,
     pub breaker: bool,
+    /// The salient-pole model's torque at this point (`super::electrical`); `None`: the
+    /// `paper_b` torque law [`SpeedModel::pole_law`].
+    pub electrical: Option<PoleDrive>,
+    /// The radial pull's factor s at this point when it differs from the model's e²
+    /// (salient-pole model: |ψ_ag|²); `None`: e² of [`SpeedModel::excitation`].
+    pub pull: Option<Pull>,
+}
+
+impl Drive {
+    /// The `paper_b` law at the model's excitation.
+    pub fn law(omega_s: f64, t_hyd: f64, breaker: bool) -> Self {
+        Drive {
+            omega_s,
+            t_hyd,
+            breaker,
+            electrical: None,
+            pull: None,
+        }
+    }
+}
+
+/// The salient-pole model's torque on the poles at one point: every pole carries
+/// F_t,j = −[T_el/n + (T′/R_p)(w_j − w̄)]/R_p (`super::electrical`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoleDrive {
+    /// T_el [N m] at the mean pole position w̄.
+    pub torque: f64,
+    /// T′ = (∂T_el/∂ψ)/n [N m/rad]: one pole's share of the synchronising stiffness at
+    /// frozen electrical states.
+    pub stiffness: f64,
+    /// (∂T_el/∂Ω)/n [N m s/rad].
+    pub damping: f64,
+    /// w̄ [m] at which `torque` was evaluated.
+    pub w_mean: f64,
+}
+
+/// The radial pull's factor and its slope on the rotor's lead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pull {
+    /// s (the magnetic forces of the model scale with it: e² of `paper_b`).
+    pub s: f64,
+    /// ∂s/∂ψ [1/rad] at frozen electrical states.
+    pub d_psi: f64,
 }
 
 /// Powers [W] of the energy balance at one state.
@@ -170,6 +213,11 @@ pub struct SpeedModel {
     pub face_radius: f64,
     pub face_offset: f64,
     poles: Vec<PoleGeom>,
+    /// The radial magnetic law at excitation 1: stiffness, constant load and shape harmonics
+    /// (the salient-pole model scales them with its pull factor, [`Drive::pull`]).
+    pub k_mag1: RingArrow<f64>,
+    pub f_mag1: DVector<f64>,
+    pub harmonics1: Vec<(i32, DVector<Complex64>)>,
 }
 
 /// Zero row and column of the rotor slot.
@@ -230,6 +278,7 @@ impl SpeedModel {
         let mut k_mag = RingArrow::zeros(model.nr);
         let mut c_unused = RingArrow::zeros(model.nr);
         magnetic::add_stiffness_damping(&radial, &mut k_mag, &mut c_unused);
+        let k_mag = strip_slot(k_mag);
         let mut k = strip_slot(RingArrow::combination(&[
             (1.0, &model.k_rim),
             (1.0, &model.k_plates),
@@ -258,10 +307,12 @@ impl SpeedModel {
                 }
             })
             .collect();
-        let harmonics = magnetic::periodic_forces(p)
-            .into_iter()
-            .map(|(s, f)| (s, f * Complex64::new(e2, 0.0)))
+        let harmonics1 = magnetic::periodic_forces(p);
+        let harmonics = harmonics1
+            .iter()
+            .map(|(s, f)| (*s, f * Complex64::new(e2, 0.0)))
             .collect();
+        let f_mag1 = magnetic::constant_force(p);
         Ok(SpeedModel {
             nr: model.nr,
             excitation,
@@ -275,12 +326,15 @@ impl SpeedModel {
             e0,
             f_c,
             j0,
-            f_mag: magnetic::constant_force(p) * e2,
+            f_mag: &f_mag1 * e2,
             harmonics,
             pole_law,
             face_radius: rp,
             face_offset: magnetic::face_offset(p),
             poles,
+            k_mag1: k_mag,
+            f_mag1,
+            harmonics1,
         })
     }
 
@@ -311,7 +365,17 @@ impl SpeedModel {
     }
 
     fn has_tangential(&self, d: &Drive) -> bool {
-        d.breaker && (self.pole_law.k_s != 0.0 || self.pole_law.damping != 0.0)
+        d.breaker && (d.electrical.is_some() || self.pole_law.k_s != 0.0 || self.pole_law.damping != 0.0)
+    }
+
+    /// w̄ = (1/n) Σ w_j: the mean pole-face lead relative to the hub [m] for the vector x.
+    pub fn mean_face(&self, x: &DVector<f64>) -> f64 {
+        self.poles.iter().map(|g| self.face(x, g)).sum::<f64>() / self.poles.len() as f64
+    }
+
+    /// Number of poles.
+    pub fn pole_count(&self) -> usize {
+        self.poles.len()
     }
 
     /// w_j = v_j + d_f ψ_j of pole j for the vector x (displacement or velocity).
@@ -324,6 +388,17 @@ impl SpeedModel {
             return vec![PoleForce::default(); self.poles.len()];
         }
         let rp = self.face_radius;
+        if let Some(e) = d.electrical {
+            let n = self.poles.len() as f64;
+            return self
+                .poles
+                .iter()
+                .map(|g| PoleForce {
+                    f: -(e.torque / n + e.stiffness / rp * (self.face(q, g) - e.w_mean)) / rp,
+                    stiffness: e.stiffness / (rp * rp),
+                })
+                .collect();
+        }
         let psi = wrap_lead(q[SLOT], self.pole_law.pole_pairs);
         self.poles
             .iter()
@@ -413,7 +488,51 @@ impl SpeedModel {
         }
         let j = self.j0 + 2.0 * self.f_c.dot(q) + q.dot(&mq);
         r[SLOT] = j * domega + e_gu.dot(a) + 2.0 * omega * fc_mq.dot(v) - tau;
+        if let Some(ds) = self.pull_change(d) {
+            r.axpy(ds, &self.pull_gradient(q, theta, shapes), 1.0);
+        }
         r
+    }
+
+    /// s − e² when the drive's pull differs from the model's own (exactly: `None` leaves the
+    /// residual bit for bit that of the model's excitation).
+    pub fn pull_change(&self, d: &Drive) -> Option<f64> {
+        let e2 = self.excitation * self.excitation;
+        d.pull.map(|p| p.s - e2).filter(|ds| *ds != 0.0)
+    }
+
+    /// ∂R/∂s of the radial magnetic law at (q, Θ): K_m,1 q − F_m,1 − F_s,1(Θ), with the
+    /// shape loads' moment −F_s,1′(Θ)ᵀq in the rotor row (`shapes = false`: without F_s).
+    pub fn pull_gradient(&self, q: &DVector<f64>, theta: f64, shapes: bool) -> DVector<f64> {
+        let mut g = self.k_mag1.mul(q) - &self.f_mag1;
+        if shapes && !self.harmonics1.is_empty() {
+            let n = self.ndof();
+            let (mut fs, mut dfs) = (DVector::zeros(n), DVector::zeros(n));
+            for (s, fh) in &self.harmonics1 {
+                let e = Complex64::from_polar(1.0, *s as f64 * theta);
+                let ie = e * Complex64::new(0.0, *s as f64);
+                for i in 0..n {
+                    fs[i] += (fh[i] * e).re;
+                    dfs[i] += (fh[i] * ie).re;
+                }
+            }
+            g -= fs;
+            g[SLOT] -= dfs.dot(q);
+        }
+        g
+    }
+
+    /// The radial magnetic law's potential at excitation 1, V₁ = ½uᵀK_m,1u − F_m,1ᵀu −
+    /// F_s,1(Θ)ᵀu (its change with the pull factor is the field's work on the rotor).
+    pub fn pull_potential(&self, q: &DVector<f64>, theta: f64) -> f64 {
+        let mut u = q.clone();
+        u[SLOT] = 0.0;
+        let mut fs = 0.0;
+        for (s, fh) in &self.harmonics1 {
+            let e = Complex64::from_polar(1.0, *s as f64 * theta);
+            fs += (0..u.len()).map(|i| (fh[i] * e).re * u[i]).sum::<f64>();
+        }
+        0.5 * u.dot(&self.k_mag1.mul(&u)) - self.f_mag1.dot(&u) - fs
     }
 
     /// Add coef·(row pattern)(column pattern)ᵀ of pole g: rows v_j, ψ_j, hub ê_θ, slot R_p;
@@ -433,6 +552,48 @@ impl SpeedModel {
                 mat.add(i, j, coef * a * b);
             }
         }
+    }
+
+    /// Add coef·(row pattern of pole g) in column `col`: rows v_j, ψ_j, hub ê_θ, slot R_p.
+    fn add_pole_column(&self, mat: &mut RingArrow<f64>, g: &PoleGeom, col: usize, coef: f64) {
+        let (df, rp) = (self.face_offset, self.face_radius);
+        let rows = [
+            (dof::v(g.node), 1.0),
+            (dof::psi(g.node), df),
+            (dof::XI, g.et[0]),
+            (dof::ETA, g.et[1]),
+            (SLOT, rp),
+        ];
+        for (i, a) in rows {
+            mat.add(i, col, coef * a);
+        }
+    }
+
+    /// ∂R/∂T_el at fixed pole deviations: every pole's rows (v_j, ψ_j, hub ê_θ) 1/(nR_p)
+    /// times their pattern, the rotor row 1 (the electrical states' columns are this times
+    /// ∂T_el/∂x).
+    pub fn torque_pattern(&self) -> DVector<f64> {
+        let n = self.poles.len() as f64;
+        let mut t = DVector::zeros(self.ndof());
+        let (df, rp) = (self.face_offset, self.face_radius);
+        for g in &self.poles {
+            t[dof::v(g.node)] += 1.0 / (n * rp);
+            t[dof::psi(g.node)] += df / (n * rp);
+            t[dof::XI] += g.et[0] / (n * rp);
+            t[dof::ETA] += g.et[1] / (n * rp);
+        }
+        t[SLOT] += 1.0;
+        t
+    }
+
+    /// The face pattern: 1 at v_j and d_f at ψ_j of every pole (w̄ = patternᵀx/n).
+    pub fn face_pattern(&self) -> DVector<f64> {
+        let mut f = DVector::zeros(self.ndof());
+        for g in &self.poles {
+            f[dof::v(g.node)] += 1.0;
+            f[dof::psi(g.node)] += self.face_offset;
+        }
+        f
     }
 
     /// Tangent matrices (M, C, K) of the residual in (a, v, q) at the state (q, v, a): exact
@@ -475,7 +636,25 @@ impl SpeedModel {
             let damper = self.pole_law.damping / (self.face_radius * self.face_radius);
             for (g, pf) in self.poles.iter().zip(self.pole_forces(q, v, d)) {
                 self.add_pole_block(&mut kk, g, pf.stiffness);
-                self.add_pole_block(&mut cc, g, damper);
+                match d.electrical {
+                    // T_el(Ω): the slip column of every pole's rows
+                    Some(e) => self.add_pole_column(&mut cc, g, SLOT, e.damping / self.face_radius),
+                    None => self.add_pole_block(&mut cc, g, damper),
+                }
+            }
+        }
+        if let Some(pl) = d.pull {
+            // K_m,1 (s − e²) and the pull's slope on the lead: (∂R/∂s)(∂s/∂ψ) in the slot column
+            if let Some(ds) = self.pull_change(d) {
+                kk.axpy(ds, &self.k_mag1);
+            }
+            if pl.d_psi != 0.0 {
+                let g = self.pull_gradient(q, 0.0, false);
+                for i in 0..n {
+                    if g[i] != 0.0 {
+                        kk.add(i, SLOT, g[i] * pl.d_psi);
+                    }
+                }
             }
         }
         [mm, cc, kk]
