@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroGovernor" instantiationToken="{ddfe754e-d444-3b70-3162-0aaa067bd995}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroGovernor" instantiationToken="{d470548b-2d3f-c112-d420-395d16fff253}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroGovernor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -33,7 +33,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time"/>
     <Float64 name="speed" valueReference="1" description="Measured rotor speed." causality="input" variability="continuous" unit="rad/s" min="0.0" max="1000.0" start="12.083"/>
-    <Float64 name="gate_ref" valueReference="2" description="Gate set-point g_ref (load reference) [pu]." causality="input" variability="continuous" unit="1" min="0.0" max="1.5" start="0.8"/>
+    <Float64 name="gate_ref" valueReference="2" description="Gate set-point g_ref (load reference) [pu]." causality="input" variability="continuous" unit="1" min="0.0" max="1.5" start="0.6633333333333333"/>
     <Float64 name="gate" valueReference="3" description="Gate position [pu]." causality="output" variability="continuous" unit="1"/>
     <Float64 name="governor.rated_speed" valueReference="4" description="Reference (synchronous) speed." causality="parameter" variability="fixed" unit="rad/s" min="0.1" max="1000.0" start="12.083"/>
     <Float64 name="governor.R" valueReference="5" description="Permanent droop on gate position [pu speed / pu gate]." causality="parameter" variability="fixed" unit="1" min="0.0" max="1.0" start="0.05"/>

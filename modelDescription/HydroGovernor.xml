@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGovernor" guid="{5779f41b-4a12-013a-e8f7-389842cb7c64}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGovernor" guid="{de826b2f-b00e-e0cd-f4cd-02b0a35dde04}" description="Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGovernor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -37,7 +37,7 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="gate_ref" valueReference="1" description="Gate set-point g_ref (load reference) [pu]." causality="input" variability="continuous">
-      <Real unit="1" min="0.0" max="1.5" start="0.8"/>
+      <Real unit="1" min="0.0" max="1.5" start="0.6633333333333333"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="gate" valueReference="2" description="Gate position [pu]." causality="output" variability="continuous">

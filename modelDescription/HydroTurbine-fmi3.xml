@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroTurbine" instantiationToken="{dada7d51-2cc5-9976-1c75-8b4df9d24c76}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroTurbine" instantiationToken="{d61d93ad-bebd-c333-3ad5-daa9078bb87a}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroTurbine" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.01"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time"/>
-    <Float64 name="gate" valueReference="1" description="Gate opening [pu]." causality="input" variability="continuous" unit="1" min="0.0" max="1.2" start="0.8"/>
+    <Float64 name="gate" valueReference="1" description="Gate opening [pu]." causality="input" variability="continuous" unit="1" min="0.0" max="1.2" start="0.6633333333333333"/>
     <Float64 name="speed" valueReference="2" description="Rotor speed." causality="input" variability="continuous" unit="rad/s" min="0.0" max="1000.0" start="12.083"/>
     <Float64 name="T_hyd" valueReference="3" description="Hydraulic torque on the generator rotor." causality="output" variability="continuous" unit="N.m"/>
     <Float64 name="P_mech" valueReference="4" description="Mechanical power." causality="output" variability="continuous" unit="W"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroTurbine" guid="{53a67753-1ae6-b78e-2b6a-ea8955490c6d}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroTurbine" guid="{cf98ccd7-cd55-bc5f-e5ac-c0f44c106e8d}" description="Hydraulic turbine with penstock (IEEE 1992 nonlinear model; inelastic or lumped elastic water column)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroTurbine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -40,7 +40,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="gate" valueReference="0" description="Gate opening [pu]." causality="input" variability="continuous">
-      <Real unit="1" min="0.0" max="1.2" start="0.8"/>
+      <Real unit="1" min="0.0" max="1.2" start="0.6633333333333333"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="speed" valueReference="1" description="Rotor speed." causality="input" variability="continuous">

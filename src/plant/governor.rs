@@ -70,9 +70,9 @@ pub static INFO: BlockInfo = BlockInfo {
     description: "Hydro speed governor: PID with permanent droop on gate position, gate servo with rate and position limits (HYGOV-like).",
     inputs: &[
         SignalSpec { name: "speed", unit: "rad/s", start: 12.083, min: 0.0, max: 1e3, description: "Measured rotor speed." },
-        SignalSpec { name: "gate_ref", unit: "1", start: 0.8, min: 0.0, max: 1.5, description: "Gate set-point g_ref (load reference) [pu]." },
+        SignalSpec { name: "gate_ref", unit: "1", start: super::DEFAULT_GATE, min: 0.0, max: 1.5, description: "Gate set-point g_ref (load reference) [pu]." },
     ],
-    outputs: &[SignalSpec { name: "gate", unit: "1", start: 0.8, min: 0.0, max: 1.5, description: "Gate position [pu]." }],
+    outputs: &[SignalSpec { name: "gate", unit: "1", start: super::DEFAULT_GATE, min: 0.0, max: 1.5, description: "Gate position [pu]." }],
     params: spec::ALL,
     sources: "PSS/E HYGOV model (hydro turbine-governor); IEEE Working Group 1992 for the PID/droop structure.",
 };

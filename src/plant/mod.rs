@@ -3,6 +3,13 @@
 //! (states, inputs, outputs, parameters with units) integrated by [`ode`]; the FMU layer
 //! wraps any [`Block`] as an FMU (`crate::fmu::block`). Nothing here knows about FMI.
 
+/// The default plant's gate [pu]: the steady gate of the default turbine (A_t = 1.2, no-load
+/// flow 0.08, unit head, no head loss: P = A_t (g − q_nl)) for the default grid's load,
+/// 70 MW on its 100 MW rating — the start values of the governor's `gate_ref` and `gate` and
+/// of the turbine's `gate`, so that a master that changes nothing starts the plant balanced
+/// (the generator's default rating, 111.1 MVA at pf 0.9, is the same 100 MW).
+pub const DEFAULT_GATE: f64 = 0.7 / 1.2 + 0.08;
+
 pub mod exciter;
 pub mod governor;
 pub mod grid;

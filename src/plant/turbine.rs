@@ -102,7 +102,7 @@ pub static INFO: BlockInfo = BlockInfo {
         SignalSpec {
             name: "gate",
             unit: "1",
-            start: 0.8,
+            start: super::DEFAULT_GATE,
             min: 0.0,
             max: 1.2,
             description: "Gate opening [pu].",

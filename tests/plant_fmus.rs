@@ -1,0 +1,267 @@
+//! The default generator with its plant partners through the FMI 2.0 ABI, as a third-party
+//! master runs them (issue 9, item 7):
+//! - a step of `T_hyd` from no load to the rated torque S·pf/Ω on the default machine with the
+//!   default exciter (HydroExciter) settles at a load angle of 20–45° el. with a ripple below
+//!   1e-3 rad 15 s after the step;
+//! - a plain fixed-step Jacobi loop over the five FMUs (generator, turbine, governor, grid,
+//!   exciter), inputs exchanged a few times in Initialization Mode, stays stable at 1, 10, 20 and
+//!   50 ms communication steps, with every parameter at its default except the grid's load
+//!   step (10 MW at 2 s, the disturbance).
+// The unsafe blocks are calls of the exported C ABI with arguments the test owns; they are not
+// annotated one by one.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+mod common;
+
+use common::{callbacks, Fmu, Log};
+use hydrogenerator::fmi::fmi2::types::*;
+use hydrogenerator::fmi::xml;
+use hydrogenerator::fmu::block::description;
+use hydrogenerator::fmu::exports::*;
+use hydrogenerator::plant::exciter::Exciter;
+use hydrogenerator::plant::governor::Governor;
+use hydrogenerator::plant::grid::Grid;
+use hydrogenerator::plant::turbine::Turbine;
+use hydrogenerator::plant::Block;
+use std::ffi::CString;
+
+/// One instance of the partner FMU of block kind `B`, freed on drop.
+struct BlockFmu {
+    c: fmi2Component,
+    vrs: Vec<(String, u32)>,
+    log: Box<Log>,
+    _cb: Box<fmi2CallbackFunctions>,
+}
+
+impl BlockFmu {
+    fn new<B: Block>() -> Self {
+        let d = description::<B>();
+        let guid = CString::new(xml::guid(&d)).unwrap();
+        let log = Box::new(Log::default());
+        let cb = Box::new(callbacks(&log));
+        let name = CString::new(d.model_identifier.clone()).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "{:?}", log.messages());
+        let vrs = d
+            .variables
+            .iter()
+            .filter(|v| v.type_name() == "Real")
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        let f = BlockFmu { c, vrs, log, _cb: cb };
+        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, FMI2_OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
+        f
+    }
+    fn vr(&self, name: &str) -> u32 {
+        self.vrs
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("{name}"))
+            .1
+    }
+    fn set(&self, name: &str, v: f64) {
+        let r = self.vr(name);
+        assert_eq!(
+            unsafe { fmi2SetReal(self.c, &r, 1, &v) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+    }
+    fn get(&self, name: &str) -> f64 {
+        let r = self.vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &r, 1, &mut v) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+        v
+    }
+    fn exit(&self) {
+        assert_eq!(
+            unsafe { fmi2ExitInitializationMode(self.c) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+    }
+    fn step(&self, t: f64, h: f64) {
+        assert_eq!(
+            unsafe { fmi2DoStep(self.c, t, h, 1) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+    }
+}
+
+impl Drop for BlockFmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn enter_init(g: &Fmu) {
+    assert_eq!(g.setup(0.0, None), FMI2_OK);
+    assert_eq!(
+        unsafe { fmi2EnterInitializationMode(g.c) },
+        FMI2_OK,
+        "{:?}",
+        g.log.messages()
+    );
+}
+
+fn exit_init(g: &Fmu) {
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(g.c) },
+        FMI2_OK,
+        "{:?}",
+        g.log.messages()
+    );
+}
+
+#[test]
+fn rated_torque_step_settles_at_a_real_load_angle() {
+    let g = Fmu::new("step");
+    let e = BlockFmu::new::<Exciter>();
+    enter_init(&g);
+    assert_eq!(g.set_real("T_hyd", 0.0), FMI2_OK);
+    // the exciter's field base is the generator's start field (its documented connection)
+    let efd0 = g.get_real("init.E_fd");
+    e.set("exciter.E_fd0", efd0);
+    e.set("V_t", g.get_real("V_t"));
+    exit_init(&g);
+    e.exit();
+    let speed = g.get_real("speed");
+    let rated = 111.1e6 * 0.9 / speed;
+    let h = 0.01;
+    let (mut t, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
+    let mut first = (f64::INFINITY, f64::NEG_INFINITY);
+    for k in 0..2000 {
+        if k == 100 {
+            assert_eq!(g.set_real("T_hyd", rated), FMI2_OK);
+        }
+        // Jacobi: both read the other's outputs from the start of the step
+        let (v_t, exc) = (g.get_real("V_t"), e.get("excitation"));
+        assert_eq!(g.set_real("excitation", exc), FMI2_OK);
+        e.set("V_t", v_t);
+        assert_eq!(g.step(t, h), FMI2_OK, "{:?}", g.log.messages());
+        e.step(t, h);
+        t += h;
+        let a = g.get_real("load_angle");
+        if k < 100 {
+            first = (first.0.min(a), first.1.max(a));
+        }
+        // 15 s after the step (at 1 s) to the end (20 s)
+        if t > 16.0 - 1e-9 {
+            lo = lo.min(a);
+            hi = hi.max(a);
+        }
+    }
+    let deg = hi.to_degrees();
+    eprintln!(
+        "rated torque step: load angle {deg:.3} deg el. (ripple {:.2e} rad 15 s after), P_el {:.4e} W, V_t {:.5}, E_fd {:.4}, init.E_fd {efd0:.4}; no-load start: load angle in [{:.2e}, {:.2e}] rad",
+        hi - lo,
+        g.get_real("P_el"),
+        g.get_real("V_t"),
+        g.get_real("E_fd"),
+        first.0,
+        first.1
+    );
+    // no start transient at no load
+    assert!(first.1 - first.0 < 1e-9, "{first:?}");
+    assert!((20.0..=45.0).contains(&deg), "{deg}");
+    assert!(hi - lo < 1e-3, "ripple {}", hi - lo);
+    assert!((g.get_real("V_t") - 1.0).abs() < 0.02);
+    assert!((g.get_real("P_el") - 100e6).abs() < 1e6);
+}
+
+/// Run the default plant with a fixed communication step `h` for `t_end`; returns (f_min, f at
+/// the end, the largest |slip| in the last second, f at 2 s before the load step).
+fn plant(h: f64, t_end: f64) -> (f64, f64, f64, f64) {
+    let g = Fmu::new("plant");
+    let tu = BlockFmu::new::<Turbine>();
+    let gv = BlockFmu::new::<Governor>();
+    let gr = BlockFmu::new::<Grid>();
+    let ex = BlockFmu::new::<Exciter>();
+    gr.set("grid.step_time", 2.0);
+    gr.set("grid.step_size", 10e6);
+    enter_init(&g);
+    // the connections, exchanged a few times in Initialization Mode (outputs read, inputs set)
+    let exchange = || {
+        let (f, p) = (gr.get("f"), g.get_real("P_el"));
+        let (speed, v_t) = (g.get_real("speed"), g.get_real("V_t"));
+        let (gate, t_hyd, exc) = (gv.get("gate"), tu.get("T_hyd"), ex.get("excitation"));
+        assert_eq!(g.set_real("f_grid", f), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", t_hyd), FMI2_OK);
+        assert_eq!(g.set_real("excitation", exc), FMI2_OK);
+        gr.set("P_gen", p);
+        tu.set("speed", speed);
+        tu.set("gate", gate);
+        gv.set("speed", speed);
+        ex.set("V_t", v_t);
+    };
+    for _ in 0..3 {
+        exchange();
+    }
+    exit_init(&g);
+    for b in [&tu, &gv, &gr, &ex] {
+        b.exit();
+    }
+    let n = (t_end / h).round() as usize;
+    let (mut t, mut f_min, mut slip, mut f_pre) = (0.0, f64::INFINITY, 0.0f64, f64::NAN);
+    let omega = |f: f64| 4.0 * std::f64::consts::PI * f / 52.0;
+    for k in 1..=n {
+        exchange();
+        assert_eq!(g.step(t, h), FMI2_OK, "h = {h}: {:?}", g.log.messages());
+        for b in [&tu, &gv, &gr, &ex] {
+            b.step(t, h);
+        }
+        t = k as f64 * h;
+        let f = gr.get("f");
+        assert!(f.is_finite() && (f - 50.0).abs() < 2.0, "h = {h}, t = {t}: f = {f}");
+        f_min = f_min.min(f);
+        if (t - 2.0).abs() < 0.5 * h {
+            f_pre = f;
+        }
+        if t > t_end - 1.0 {
+            slip = slip.max((g.get_real("speed") - omega(f)).abs() / omega(f));
+        }
+    }
+    (f_min, gr.get("f"), slip, f_pre)
+}
+
+#[test]
+fn jacobi_loop_over_the_default_plant_is_stable_at_grid_tool_steps() {
+    for (h, t_end) in [(1e-3, 4.0), (10e-3, 20.0), (20e-3, 20.0), (50e-3, 20.0)] {
+        let (f_min, f_end, slip, f_pre) = plant(h, t_end);
+        eprintln!(
+            "Jacobi h = {:.0} ms: f at 2 s {f_pre:.6} Hz, f_min {f_min:.4} Hz, f at {t_end} s {f_end:.4} Hz, slip in the last second {slip:.2e}",
+            h * 1e3
+        );
+        // the defaults start balanced but for the stator loss (0.14 MW, 0.2 % of the 70 MW
+        // load: the turbine's default gate gives 70 MW of air-gap power; its steady share is
+        // −0.0014/(1/R + D) ≈ −3 mHz) and the 10 MW step dips the frequency by a few tenths of
+        // a hertz
+        assert!((f_pre - 50.0).abs() < 1e-2, "h = {h}: {f_pre}");
+        assert!(f_min < 49.9 && f_min > 49.0, "h = {h}: {f_min}");
+        if t_end >= 20.0 {
+            // synchronised and recovering towards the droop's steady state
+            assert!(slip < 1e-3, "h = {h}: {slip}");
+            assert!(f_end > f_min + 0.1, "h = {h}: {f_end} {f_min}");
+        }
+    }
+}
