@@ -340,3 +340,40 @@ fn default_machine_swings_as_its_linearisation_on_an_infinite_bus() {
     assert!((1.0..=2.0).contains(&f) && zeta >= 0.1, "{f} {zeta}");
     assert!((20.0..=45.0).contains(&angle0.to_degrees()), "{}", angle0.to_degrees());
 }
+
+#[test]
+fn rated_start_shows_no_transient_on_both_default_machines() {
+    // From T_hyd = the rated torque and init.V_t = 1 the electrical states, the rotor's lead
+    // and E_fd,0 start consistent: over 1 s the load angle, P_el and V_t stay at their start.
+    use hydrogenerator::machine::Machine;
+    for name in ["prototype", "krangfors_g2"] {
+        let v = Machine::load(name, None).unwrap().resolved_values();
+        let poles = v.0["pole.count"];
+        let w0 = 4.0 * std::f64::consts::PI * 50.0 / poles;
+        let rated = v.0["electrical.rated_power"] * v.0["electrical.power_factor"] / w0;
+        let g = Fmu::new("rated");
+        assert_eq!(g.set_string("machine", name), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", rated), FMI2_OK);
+        g.init();
+        let start = [g.get_real("load_angle"), g.get_real("P_el"), g.get_real("V_t")];
+        let mut worst = [0.0f64; 3];
+        for k in 0..100 {
+            assert_eq!(g.step(k as f64 * 0.01, 0.01), FMI2_OK, "{name}: {:?}", g.log.messages());
+            let now = [g.get_real("load_angle"), g.get_real("P_el"), g.get_real("V_t")];
+            for i in 0..3 {
+                worst[i] = worst[i].max(((now[i] - start[i]) / start[i]).abs());
+            }
+        }
+        eprintln!(
+            "{name}: rated start load angle {:.3} deg el., P_el {:.4e} W, V_t {:.6}, init.E_fd {:.4}; largest relative drift over 1 s {worst:?}",
+            start[0].to_degrees(),
+            start[1],
+            start[2],
+            g.get_real("init.E_fd")
+        );
+        assert!((start[2] - 1.0).abs() < 1e-9, "{name}: V_t {}", start[2]);
+        // prototype: exactly 0; krangfors_g2 (rigid rotor with its air-gap field on the
+        // bearings): below 1e-7, the rotating magnetic pull's small orbit
+        assert!(worst.iter().all(|w| *w < 1e-6), "{name}: {worst:?}");
+    }
+}
