@@ -28,6 +28,7 @@ use std::ffi::CString;
 /// One instance of the partner FMU of block kind `B`, freed on drop.
 struct BlockFmu {
     c: fmi2Component,
+    desc: hydrogenerator::fmi::description::ModelDescription,
     vrs: Vec<(String, u32)>,
     log: Box<Log>,
     _cb: Box<fmi2CallbackFunctions>,
@@ -52,13 +53,19 @@ impl BlockFmu {
             )
         };
         assert!(!c.is_null(), "{:?}", log.messages());
-        let vrs = d
+        let vrs: Vec<(String, u32)> = d
             .variables
             .iter()
             .filter(|v| v.type_name() == "Real")
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        let f = BlockFmu { c, vrs, log, _cb: cb };
+        let f = BlockFmu {
+            c,
+            desc: d,
+            vrs,
+            log,
+            _cb: cb,
+        };
         assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, FMI2_OK);
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, FMI2_OK);
         f
@@ -90,6 +97,29 @@ impl BlockFmu {
         );
         v
     }
+    fn set_bool(&self, name: &str, v: bool) {
+        let r = self
+            .desc
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{name}"))
+            .value_reference;
+        let b = i32::from(v);
+        assert_eq!(
+            unsafe { fmi2SetBoolean(self.c, &r, 1, &b) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+    }
+    fn set_derivative(&self, name: &str, v: f64) {
+        let (r, order) = (self.vr(name), 1);
+        assert_eq!(
+            unsafe { fmi2SetRealInputDerivatives(self.c, &r, 1, &order, &v) },
+            FMI2_OK,
+            "{:?}",
+            self.log.messages()
+        );
+    }
     fn exit(&self) {
         assert_eq!(
             unsafe { fmi2ExitInitializationMode(self.c) },
@@ -112,6 +142,17 @@ impl Drop for BlockFmu {
     fn drop(&mut self) {
         unsafe { fmi2FreeInstance(self.c) };
     }
+}
+
+/// fmi2SetRealInputDerivatives of order 1 on the generator.
+fn gen_derivative(g: &Fmu, name: &str, v: f64) {
+    let (r, order) = (common::vr(name), 1);
+    assert_eq!(
+        unsafe { fmi2SetRealInputDerivatives(g.c, &r, 1, &order, &v) },
+        FMI2_OK,
+        "{:?}",
+        g.log.messages()
+    );
 }
 
 fn enter_init(g: &Fmu) {
@@ -375,5 +416,163 @@ fn rated_start_shows_no_transient_on_both_default_machines() {
         // prototype: exactly 0; krangfors_g2 (rigid rotor with its air-gap field on the
         // bearings): below 1e-7, the rotating magnetic pull's small orbit
         assert!(worst.iter().all(|w| *w < 1e-6), "{name}: {worst:?}");
+    }
+}
+
+/// How the generator, turbine, governor and grid FMUs are coupled in [`study_run`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Measure {
+    /// Plain zero-order hold: `solver.extrapolate_inputs` = false in every FMU.
+    Hold,
+    /// Every parameter at its default: the FMUs extrapolate their inputs.
+    Extrapolate,
+    /// Hold in the FMUs, the master sets first input derivatives (the secant of the outputs it
+    /// read at the last two communication points) with fmi2SetRealInputDerivatives.
+    Derivatives,
+    /// Defaults plus the grid angle: PowerGrid.angle → HydroGenerator.grid.angle with
+    /// grid.use_angle = true.
+    Angle,
+}
+
+/// The study's plant (`frequency_regulation_config`: 70 MW, 10 MW load step at 5 s) as FMUs in
+/// a fixed-step Jacobi loop with step `h` up to `stop`: (t, f, P_el) at every communication
+/// point.
+fn study_run(h: f64, stop: f64, measure: Measure) -> Vec<(f64, f64, f64)> {
+    use hydrogenerator::study::{frequency_regulation::Plant, frequency_regulation_config};
+    let cfg = frequency_regulation_config();
+    let starts = Plant::new(&cfg).unwrap().fmu_start_values(&cfg);
+    let g = Fmu::new("study");
+    let tu = BlockFmu::new::<Turbine>();
+    let gv = BlockFmu::new::<Governor>();
+    let gr = BlockFmu::new::<Grid>();
+    let parts = [("turbine", &tu), ("governor", &gv), ("grid", &gr)];
+    for (comp, var, x) in &starts {
+        match *comp {
+            "generator" => assert_eq!(g.set_real(var, *x), FMI2_OK, "{var}"),
+            c => parts.iter().find(|(n, _)| *n == c).unwrap().1.set(var, *x),
+        }
+    }
+    let hold = matches!(measure, Measure::Hold | Measure::Derivatives);
+    if hold {
+        assert_eq!(g.set_bool("solver.extrapolate_inputs", false), FMI2_OK);
+        for (_, b) in &parts {
+            b.set_bool("solver.extrapolate_inputs", false);
+        }
+    }
+    if measure == Measure::Angle {
+        assert_eq!(g.set_bool("grid.use_angle", true), FMI2_OK);
+    }
+    enter_init(&g);
+    // (f, P_el, speed, gate, T_hyd, angle) read by the master
+    let read = || {
+        [
+            gr.get("f"),
+            g.get_real("P_el"),
+            g.get_real("speed"),
+            gv.get("gate"),
+            tu.get("T_hyd"),
+            gr.get("angle"),
+        ]
+    };
+    let set = |u: &[f64; 6], du: Option<&[f64; 6]>| {
+        assert_eq!(g.set_real("f_grid", u[0]), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", u[4]), FMI2_OK);
+        if measure == Measure::Angle {
+            assert_eq!(g.set_real("grid.angle", u[5]), FMI2_OK);
+        }
+        gr.set("P_gen", u[1]);
+        tu.set("speed", u[2]);
+        tu.set("gate", u[3]);
+        gv.set("speed", u[2]);
+        if let Some(du) = du {
+            gen_derivative(&g, "f_grid", du[0]);
+            gen_derivative(&g, "T_hyd", du[4]);
+            gr.set_derivative("P_gen", du[1]);
+            tu.set_derivative("speed", du[2]);
+            tu.set_derivative("gate", du[3]);
+            gv.set_derivative("speed", du[2]);
+        }
+    };
+    for _ in 0..3 {
+        set(&read(), None);
+    }
+    exit_init(&g);
+    for (_, b) in &parts {
+        b.exit();
+    }
+    let n = (stop / h).round() as usize;
+    let mut out = Vec::with_capacity(n + 1);
+    let mut prev = read();
+    out.push((0.0, prev[0], prev[1]));
+    for k in 0..n {
+        let t = k as f64 * h;
+        let u = read();
+        let du: [f64; 6] = std::array::from_fn(|i| if k == 0 { 0.0 } else { (u[i] - prev[i]) / h });
+        set(&u, (measure == Measure::Derivatives).then_some(&du));
+        prev = u;
+        assert_eq!(g.step(t, h), FMI2_OK, "{:?}", g.log.messages());
+        for (_, b) in &parts {
+            b.step(t, h);
+        }
+        let y = read();
+        out.push(((k + 1) as f64 * h, y[0], y[1]));
+    }
+    out
+}
+
+/// The largest deviation of f and P_el of `run` from `reference` (sampled at 1 ms) at the
+/// run's communication points, relative to the reference's largest excursion from its start.
+fn deviation(run: &[(f64, f64, f64)], reference: &[(f64, f64, f64)]) -> (f64, f64) {
+    let (f0, p0) = (reference[0].1, reference[0].2);
+    let scale_f = reference.iter().fold(0.0f64, |m, r| m.max((r.1 - f0).abs()));
+    let scale_p = reference.iter().fold(0.0f64, |m, r| m.max((r.2 - p0).abs()));
+    let (mut ef, mut ep) = (0.0f64, 0.0f64);
+    for (t, f, p) in run {
+        let r = &reference[(t / 1e-3).round() as usize];
+        ef = ef.max((f - r.1).abs());
+        ep = ep.max((p - r.2).abs());
+    }
+    (ef / scale_f, ep / scale_p)
+}
+
+#[test]
+#[ignore = "a measurement (about 3 min): cargo test --release --test plant_fmus -- --ignored --nocapture"]
+fn coupling_error_table() {
+    // The coupling error of the study's plant at 1–50 ms for each measure: against the
+    // monolithic reference (Rust, trapezoidal coupling iterated, 1 ms) and against the same
+    // measure's own 1 ms run.
+    use hydrogenerator::study::{frequency_regulation::Plant, frequency_regulation_config};
+    let stop: f64 = 20.0;
+    let mut p = Plant::new(&frequency_regulation_config()).unwrap();
+    let mut reference = vec![(0.0, p.signals().f, p.signals().p_el)];
+    for k in 1..=(stop / 1e-3).round() as usize {
+        p.step_coupled(1e-3).unwrap();
+        reference.push((k as f64 * 1e-3, p.signals().f, p.signals().p_el));
+    }
+    let dip = reference.iter().fold(0.0f64, |m, r| m.max(50.0 - r.1));
+    println!("MEASURE|coupling|monolithic reference: frequency dip {dip:.4} Hz");
+    for measure in [
+        Measure::Hold,
+        Measure::Extrapolate,
+        Measure::Derivatives,
+        Measure::Angle,
+    ] {
+        let own = study_run(1e-3, stop, measure);
+        for ms in [1.0, 10.0, 20.0, 50.0] {
+            let run = if ms == 1.0 {
+                own.clone()
+            } else {
+                study_run(ms * 1e-3, stop, measure)
+            };
+            let (ef, ep) = deviation(&run, &reference);
+            let (of, op) = deviation(&run, &own);
+            println!(
+                "MEASURE|coupling|{measure:?}|{ms} ms|vs reference: f {:.3} %, P_el {:.3} %|vs own 1 ms: f {:.3} %, P_el {:.3} %",
+                100.0 * ef,
+                100.0 * ep,
+                100.0 * of,
+                100.0 * op
+            );
+        }
     }
 }

@@ -8,7 +8,7 @@ use hydrogenerator::study::frequency_regulation::Plant;
 use hydrogenerator::study::frequency_regulation_config;
 use std::io::Write;
 
-const HEADER: &str = "time,grid.f,grid.P_load,generator.speed,generator.P_el,generator.T_el,generator.load_angle,generator.bearing.Fx,generator.bearing.Fy,generator.airgap.min,generator.rim.expansion,governor.gate,turbine.T_hyd,turbine.P_mech";
+const HEADER: &str = "time,grid.f,grid.P_load,generator.speed,generator.P_el,generator.T_el,generator.load_angle,generator.bearing.Fx,generator.bearing.Fy,generator.airgap.min,generator.rim.expansion,generator.Q_el,generator.V_t,generator.E_fd,governor.gate,turbine.T_hyd,turbine.P_mech";
 
 /// One CSV row: the reference records consistent end-of-step values, the fixed-step runs what
 /// a master reads (turbine outputs for the inputs it held).
@@ -32,6 +32,9 @@ fn row(p: &Plant, coupled: bool) -> String {
         g.bearing_fy,
         g.airgap_min,
         g.rim_expansion,
+        g.q_el,
+        g.v_t,
+        g.e_fd,
         s.gate,
         t[0],
         t[1],
@@ -87,7 +90,7 @@ fn main() {
     )
     .unwrap();
     let f_end = run(&out, "reference", 1e-3, 1e-2, stop, true);
-    for ms in [1u32, 2, 5, 10, 20] {
+    for ms in [1u32, 10, 20, 50] {
         run(
             &out,
             &format!("jacobi_{ms}ms"),

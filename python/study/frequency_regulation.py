@@ -2,7 +2,7 @@
 package: hydrogenerator.studies.frequency_regulation. Same as
 `python -m hydrogenerator.studies.frequency_regulation`.
 
-usage: python python/study/frequency_regulation.py [--out target/study] [--stop 60] [--steps 1,2,5,10]
+usage: python python/study/frequency_regulation.py [--out target/study] [--stop 60] [--steps 1,10,20,50]
 """
 import sys
 

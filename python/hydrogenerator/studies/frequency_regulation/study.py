@@ -9,7 +9,7 @@ One command (`make study`) runs:
 3. the comparison against the reference, the checks, plots and a JSON of the figures for
    docs/studies/frequency-regulation.md.
 
-usage: python -m hydrogenerator.studies.frequency_regulation [--out target/study] [--stop 60] [--steps 1,2,5,10]
+usage: python -m hydrogenerator.studies.frequency_regulation [--out target/study] [--stop 60] [--steps 1,10,20,50]
 (or python python/study/frequency_regulation.py, the same)
 """
 import argparse
@@ -22,7 +22,7 @@ import numpy as np
 from ... import locate
 from . import runners, system
 
-SIGNALS = ["grid.f", "generator.P_el", "generator.speed", "generator.load_angle", "governor.gate", "turbine.T_hyd"]
+SIGNALS = ["grid.f", "generator.P_el", "generator.Q_el", "generator.V_t", "generator.speed", "generator.load_angle", "governor.gate", "turbine.T_hyd"]
 
 
 def read_csv(path):
@@ -46,7 +46,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=os.path.join(root, "target", "study"))
     ap.add_argument("--stop", type=float, default=60.0)
-    ap.add_argument("--steps", default="1,2,5,10")
+    ap.add_argument("--steps", default="1,10,20,50")
     ap.add_argument("--fmu-dir", default=str(locate.fmu_dir()))
     ap.add_argument("--no-rust", action="store_true", help="reuse the Rust CSVs in --out")
     a = ap.parse_args(argv)
@@ -74,6 +74,16 @@ def main(argv=None):
         # the masters run the same algorithm as the Rust fixed-step loop: their difference
         for master, run in [("fmpy", fm), ("libcosim", lc)]:
             figures.setdefault(f"{master}_vs_rust_jacobi", {})[ms] = {n: error(run, jac, n) for n in SIGNALS}
+    # each master against its own 1 ms run (what a user of a zero-order-hold master sees when
+    # refining the step; no reference needed)
+    if "1" in runs:
+        for h in steps:
+            ms = f"{h * 1e3:g}"
+            for master in ("rust_jacobi", "fmpy", "libcosim"):
+                figures.setdefault(f"{master}_vs_own_1ms", {})[ms] = {
+                    n: error(runs[ms][master], runs["1"][master], n) for n in SIGNALS}
+    for h in steps:
+        ms = f"{h * 1e3:g}"
         print(f"h = {ms} ms: coupling error in f: Rust {figures['rust_jacobi'][ms]['grid.f']:.3e}, "
               f"fmpy {figures['fmpy'][ms]['grid.f']:.3e}, libcosim {figures['libcosim'][ms]['grid.f']:.3e}")
 
@@ -100,7 +110,7 @@ def plot(out, ref, runs, steps):
     import matplotlib.pyplot as plt
 
     t = ref["time"]
-    fig, ax = plt.subplots(3, 2, figsize=(12, 10), sharex=True)
+    fig, ax = plt.subplots(4, 2, figsize=(12, 13), sharex=True)
     ax[0, 0].plot(t, ref["grid.f"], label="reference")
     ms = f"{steps[-1] * 1e3:g}"
     for master, style in [("fmpy", "--"), ("libcosim", ":")]:
@@ -126,7 +136,15 @@ def plot(out, ref, runs, steps):
     ax2.plot(t, (ref["generator.airgap.min"][0] - ref["generator.airgap.min"]) * 1e3 + ref["generator.rim.expansion"][0] * 1e3, "C2")
     ax2.set_ylabel("rim expansion, gap closure [mm]")
     ax[2, 1].set_title("bearing force (blue), rim expansion (orange), air-gap closure (green)", fontsize="small")
-    for a_ in ax[2]:
+    ax[3, 0].plot(t, ref["generator.Q_el"] / 1e6)
+    ax[3, 0].set_ylabel("reactive power Q_el [Mvar]")
+    ax[3, 1].plot(t, ref["generator.V_t"], "C0")
+    ax[3, 1].set_ylabel("terminal voltage V_t [pu]", color="C0")
+    ax3 = ax[3, 1].twinx()
+    ax3.plot(t, ref["generator.E_fd"], "C1")
+    ax3.set_ylabel("field voltage E_fd [pu]", color="C1")
+    ax[3, 1].set_title("terminal voltage (blue), field voltage (orange; constant field)", fontsize="small")
+    for a_ in ax[3]:
         a_.set_xlabel("time [s]")
     for a_ in ax.flat:
         a_.grid(True, alpha=0.3)

@@ -31,7 +31,7 @@ CONNECTIONS = [
 # outputs recorded besides the connected ones
 OBSERVED = {
     "generator": ["speed", "P_el", "T_el", "angle", "load_angle", "bearing.Fx", "bearing.Fy", "airgap.min",
-                  "rim.expansion", "shaft.x", "shaft.y"],
+                  "rim.expansion", "shaft.x", "shaft.y", "Q_el", "V_t", "E_fd"],
     "turbine": ["T_hyd", "P_mech", "flow", "head"],
     "governor": ["gate"],
     "grid": ["f", "P_load"],
