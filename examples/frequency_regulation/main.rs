@@ -90,7 +90,7 @@ fn main() {
     )
     .unwrap();
     let f_end = run(&out, "reference", 1e-3, 1e-2, stop, true);
-    for ms in [1u32, 10, 20, 50] {
+    for ms in [1u32, 5, 10, 20, 50] {
         run(
             &out,
             &format!("jacobi_{ms}ms"),

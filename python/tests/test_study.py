@@ -22,6 +22,10 @@ def test_masters_reproduce_the_study(tmp_path, fmu_dir):
     ref = fr.read_csv(os.path.join(out, "reference.csv"))
     jac = fr.read_csv(os.path.join(out, "jacobi_5ms.csv"))
     params = json.load(open(os.path.join(out, "start_values.json")))
+    # the Rust fixed-step loop holds its inputs (plain zero-order hold): the FMUs too, here
+    # (their default extrapolates the inputs over the step, which the study measures apart)
+    for comp in system.FMUS:
+        params.setdefault(comp, {})["solver.extrapolate_inputs"] = False
     ssd_dir, ssp = system.build(os.path.join(out, "FrequencyRegulation"), fmu_dir, params, stop)
     fm = runners.run_fmpy(ssp, params, stop, h)
     lc = runners.run_libcosim(ssd_dir, system.OBSERVED, stop, h)
