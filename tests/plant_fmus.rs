@@ -293,9 +293,9 @@ fn jacobi_loop_over_the_default_plant_is_stable_at_grid_tool_steps() {
             "Jacobi h = {:.0} ms: f at 2 s {f_pre:.6} Hz, f_min {f_min:.4} Hz, f at {t_end} s {f_end:.4} Hz, slip in the last second {slip:.2e}",
             h * 1e3
         );
-        // the defaults start balanced but for the stator loss (0.14 MW, 0.2 % of the 70 MW
+        // the defaults start balanced but for the stator loss (0.09 MW, 0.13 % of the 70 MW
         // load: the turbine's default gate gives 70 MW of air-gap power; its steady share is
-        // −0.0014/(1/R + D) ≈ −3 mHz) and the 10 MW step dips the frequency by a few tenths of
+        // −0.0009/(1/R + D) ≈ −2 mHz) and the 10 MW step dips the frequency by a few tenths of
         // a hertz
         assert!((f_pre - 50.0).abs() < 1e-2, "h = {h}: {f_pre}");
         assert!(f_min < 49.9 && f_min > 49.0, "h = {h}: {f_min}");
