@@ -87,3 +87,27 @@ fn paper_b_preset_has_no_electrical_states_and_the_default_has_three() {
     assert!(o.e_fd > 0.9 && o.p_el < o.t_el * o.speed);
     assert!((o.t_el - 2e6).abs() < 1e-6 * 2e6);
 }
+
+#[test]
+fn set_electrical_model_paper_b_is_the_paper_b_preset_bit_for_bit() {
+    // `--set electrical.model=paper_b` on the default machine and the `paper_b` preset are the
+    // same machine: the same trajectory to the last bit over a torque step.
+    let start = Inputs {
+        t_hyd: 2e6,
+        ..Default::default()
+    };
+    let mut a = rim("prototype", &[("electrical.model", 0.0)]);
+    let mut b = rim("paper_b", &[]);
+    a.initialize(0.0, &start).unwrap();
+    b.initialize(0.0, &start).unwrap();
+    let step = Inputs { t_hyd: 2.2e6, ..start };
+    for _ in 0..50 {
+        a.step(0.01, &step).unwrap();
+        b.step(0.01, &step).unwrap();
+        let (oa, ob) = (a.outputs(), b.outputs());
+        assert_eq!(oa.load_angle.to_bits(), ob.load_angle.to_bits());
+        assert_eq!(oa.p_el.to_bits(), ob.p_el.to_bits());
+        assert_eq!(oa.rim_expansion.to_bits(), ob.rim_expansion.to_bits());
+        assert_eq!(oa.bearing_fx.to_bits(), ob.bearing_fx.to_bits());
+    }
+}
