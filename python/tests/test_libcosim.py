@@ -16,9 +16,11 @@ def test_libcosim_runs_and_agrees_with_fmpy(fmu_path):
     idx = execution.add_local_slave(slave)
     assert idx == 0
     # a non-default initial value, set through libcosim, must reach the FMU
-    # the default machine (flexible-rim prototype) with an unbalance and a non-default
-    # excitation, all set through libcosim's initial values
-    start = {"excitation": 0.5, "unbalance.mass": 50.0, "unbalance.radius": 4.4}
+    # the default machine (flexible-rim prototype, salient-pole model) with an unbalance and a
+    # non-default start terminal voltage (a stronger field, a stronger magnetic pull), all set
+    # through libcosim's initial values. (The start value of `excitation` would not do: it is
+    # the relative field, 1 = the start's own, so the start field E_fd,0 = init.E_fd follows it.)
+    start = {"init.V_t": 1.05, "unbalance.mass": 50.0, "unbalance.radius": 4.4}
     for name, value in start.items():
         assert execution.real_initial_value(slave_index=0, variable_reference=vr[name], value=value)
     observer = CosimObserver.create_last_value()
