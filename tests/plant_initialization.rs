@@ -3,6 +3,9 @@
 //! libcosim reads outputs before it sets the inputs; a read-then-set sequence must give the
 //! same start, bit for bit, as set-only (docs/electrical.md, "Partner FMUs: initialisation
 //! order"). After Initialization Mode an input change acts on the outputs only.
+// The unsafe blocks are calls of the exported C ABI with arguments the test owns; they are not
+// annotated one by one.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
