@@ -1,4 +1,4 @@
-//! The flexible-rim machine with the rotor speed and angle as states (MODEL.md §5).
+//! The flexible-rim machine with the rotor speed and angle as states ([PaperB], with the speed as a state: `docs/models.md`).
 //!
 //! # Frame and coordinates
 //! The frame turns with the hub: its angle is the hub angle Θ(t) (from the stator x axis),
