@@ -275,6 +275,57 @@ fn machine_values_and_explicit_overrides() {
 }
 
 #[test]
+fn paper_b_parameters_are_ignored_under_the_salient_pole_model() {
+    // magnetic.k_tangential belongs to Paper B's law: under the default salient_pole it is
+    // reported as ignored (and changes nothing), under electrical.model = paper_b it applies
+    let run = |model: i32| {
+        let f = Fmu::new("k_t");
+        unsafe { assert_eq!(fmi2SetDebugLogging(f.c, 1, 0, null()), FMI2_OK) };
+        assert_eq!(f.set_int("electrical.model", model), FMI2_OK);
+        assert_eq!(f.set_real("magnetic.k_tangential", 4e6), FMI2_OK);
+        assert_eq!(f.set_real("T_hyd", 2e6), FMI2_OK);
+        f.init();
+        let warned = f
+            .log
+            .messages()
+            .iter()
+            .any(|m| m.0 == FMI2_WARNING && m.2.contains("'magnetic.k_tangential'") && m.2.contains("ignored"));
+        (warned, f.get_real("load_angle"))
+    };
+    let (warned, angle) = run(1);
+    assert!(warned);
+    let default = Fmu::new("default");
+    assert_eq!(default.set_real("T_hyd", 2e6), FMI2_OK);
+    default.init();
+    assert_eq!(angle.to_bits(), default.get_real("load_angle").to_bits());
+    let (warned, angle_b) = run(0);
+    assert!(!warned);
+    // Paper B's law: load angle p T_hyd/K_s with K_s = n k_mt R_p², about 1° el. at 8.75e6
+    assert!(angle_b > 0.0 && angle_b < 0.1, "{angle_b}");
+}
+
+#[test]
+fn unmagnetised_machine_and_standstill_have_no_electrical_torque() {
+    // excitation = 0: no magnetic force in any model (T_el = 0, no pull); f_grid = 0: the
+    // machine at standstill with the stator open (no current, no torque)
+    for (name, v) in [("excitation", 0.0), ("f_grid", 0.0)] {
+        let f = Fmu::new("open");
+        assert_eq!(f.set_real(name, v), FMI2_OK);
+        f.init();
+        for k in 0..5 {
+            assert_eq!(f.step(k as f64 * 0.01, 0.01), FMI2_OK, "{:?}", f.log.messages());
+        }
+        assert_eq!(f.get_real("T_el"), 0.0, "{name}");
+        assert_eq!(f.get_real("P_el"), 0.0, "{name}");
+        assert_eq!(f.get_real("I_t"), 0.0, "{name}");
+        if name == "excitation" {
+            assert_eq!(f.get_real("ump.Fx"), 0.0);
+            assert_eq!(f.get_real("E_fd"), 0.0);
+        }
+    }
+}
+
+#[test]
 fn parameters_of_another_model_are_reported_as_ignored() {
     let f = Fmu::new("ignored");
     unsafe { assert_eq!(fmi2SetDebugLogging(f.c, 1, 0, null()), FMI2_OK) };
