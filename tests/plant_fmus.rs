@@ -576,3 +576,37 @@ fn coupling_error_table() {
         }
     }
 }
+
+#[test]
+fn input_derivatives_ramp_the_input_over_the_step() {
+    // fmi2SetRealInputDerivatives: T_hyd with the derivative r over one 0.2 s step agrees with
+    // the same ramp sampled at 1 ms (to the fine run's own first-order hold error), far better
+    // than the held input does.
+    let w0 = 4.0 * std::f64::consts::PI * 50.0 / 52.0;
+    let t0 = 111.1e6 * 0.9 / w0;
+    let (h, r) = (0.2, 0.5 * t0);
+    let run = |ramp: Option<f64>, sub: usize| {
+        let g = Fmu::new("ramp");
+        assert_eq!(g.set_bool("solver.extrapolate_inputs", false), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", t0), FMI2_OK);
+        g.init();
+        let dt = h / sub as f64;
+        for k in 0..sub {
+            let t = k as f64 * dt;
+            match ramp {
+                Some(r) if sub == 1 => gen_derivative(&g, "T_hyd", r),
+                // the fine run: the ramp at the middle of each sub-step, held
+                Some(r) => assert_eq!(g.set_real("T_hyd", t0 + r * (t + 0.5 * dt)), FMI2_OK),
+                None => {}
+            }
+            assert_eq!(g.step(t, dt), FMI2_OK, "{:?}", g.log.messages());
+        }
+        g.get_real("speed") - w0
+    };
+    let fine = run(Some(r), 200);
+    let ramped = run(Some(r), 1);
+    let held = run(None, 1);
+    eprintln!("slip after 0.2 s of a T_hyd ramp: fine {fine:.6e}, derivative {ramped:.6e}, held {held:.6e} rad/s");
+    assert!(held.abs() < 1e-12, "{held}");
+    assert!((ramped - fine).abs() < 1e-3 * fine.abs(), "{ramped} vs {fine}");
+}
