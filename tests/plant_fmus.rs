@@ -610,3 +610,39 @@ fn input_derivatives_ramp_the_input_over_the_step() {
     assert!(held.abs() < 1e-12, "{held}");
     assert!((ramped - fine).abs() < 1e-3 * fine.abs(), "{ramped} vs {fine}");
 }
+
+#[test]
+fn grid_angle_input_is_followed_with_use_angle() {
+    // grid.use_angle: the grid voltage's angle θ = 2π Δf t (in the frame turning at the rated
+    // 50 Hz) with f_grid left at 50 Hz — the rotor locks to 50 + Δf Hz through the angle
+    // alone; without use_angle the same input is ignored.
+    let df = 0.05;
+    let run = |use_angle: bool| {
+        let g = Fmu::new("angle");
+        assert_eq!(g.set_bool("grid.use_angle", use_angle), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", 6e6), FMI2_OK);
+        g.init();
+        let a0 = g.get_real("load_angle");
+        let h = 0.01;
+        for k in 0..1500 {
+            let t = k as f64 * h;
+            assert_eq!(g.set_real("grid.angle", 2.0 * std::f64::consts::PI * df * t), FMI2_OK);
+            assert_eq!(g.step(t, h), FMI2_OK, "{:?}", g.log.messages());
+        }
+        (g.get_real("speed"), g.get_real("load_angle") - a0)
+    };
+    let w = |f: f64| 4.0 * std::f64::consts::PI * f / 52.0;
+    let (speed, drift) = run(true);
+    eprintln!(
+        "grid.angle at +{df} Hz: speed {speed:.6} rad/s (synchronous {:.6}), load angle change {drift:.2e} rad",
+        w(50.0 + df)
+    );
+    assert!((speed - w(50.0 + df)).abs() < 1e-4 * w(50.0), "{speed}");
+    // the rotor follows at a constant lead (the damper torque of the slip: a small change)
+    assert!(drift.abs() < 0.05, "{drift}");
+    let (speed, drift) = run(false);
+    assert!(
+        (speed - w(50.0)).abs() < 1e-9 * w(50.0) && drift.abs() < 1e-9,
+        "{speed} {drift}"
+    );
+}
