@@ -327,59 +327,70 @@ fn ringing(samples: &[(f64, f64)]) -> (f64, f64) {
 }
 
 #[test]
-fn default_machine_swings_as_its_linearisation_on_an_infinite_bus() {
+fn default_machines_swing_as_their_linearisation_on_an_infinite_bus() {
     // The default generator FMU alone (constant field, V_grid = 1: the infinite bus behind the
     // transformer) at the rated torque S·pf/Ω: a 0.05 s pulse of +10 % T_hyd rings the swing
     // mode; its frequency and damping ratio read from the slip match the eigenvalue of the
-    // rigid rotor's linearisation (the flexible rim's own modes are far above 1–2 Hz).
+    // rigid rotor's linearisation (the flexible rim's own modes are far above 1–2 Hz). The
+    // same for the rigid 4-DOF machine krangfors_g2 on its own rating.
     use hydrogenerator::machine::Machine;
     use hydrogenerator::mechanics::rim::{assembly::RimModel, speed::SpeedModel, RimParams};
-    let m = Machine::load("prototype", None).unwrap();
-    let v = m.resolved_values();
-    let p = RimParams::from_values(&v).unwrap();
-    let j = SpeedModel::new(&RimModel::new(p.clone()), 1.0, 0.0)
-        .unwrap()
-        .polar_inertia();
-    let (model, bases) = hydrogenerator::electrical::from_values(&v, p.pole_count).unwrap();
-    let op = model.synchronous_start(0.9, 1.0, 1.0).unwrap();
-    let lin = model.swing_analysis(&bases, j, &op, 1.0, 1.0).unwrap();
-
-    let g = Fmu::new("swing");
-    let w0 = 4.0 * std::f64::consts::PI * 50.0 / 52.0;
-    let rated = 111.1e6 * 0.9 / w0;
-    assert_eq!(g.set_real("T_hyd", rated), FMI2_OK);
-    g.init();
-    let angle0 = g.get_real("load_angle");
-    let h = 0.01;
-    let mut samples = Vec::new();
-    for k in 0..500 {
-        assert_eq!(g.set_real("T_hyd", if k < 5 { 1.1 * rated } else { rated }), FMI2_OK);
-        assert_eq!(g.step(k as f64 * h, h), FMI2_OK, "{:?}", g.log.messages());
-        if k >= 5 {
-            samples.push(((k + 1) as f64 * h, g.get_real("speed") - w0));
+    for name in ["prototype", "krangfors_g2"] {
+        let m = Machine::load(name, None).unwrap();
+        let v = m.resolved_values();
+        let poles = v.0["pole.count"];
+        let j = if name == "prototype" {
+            let p = RimParams::from_values(&v).unwrap();
+            SpeedModel::new(&RimModel::new(p), 1.0, 0.0).unwrap().polar_inertia()
+        } else {
+            v.0["rotor.J_p"]
+        };
+        let (model, bases) = hydrogenerator::electrical::from_values(&v, poles as usize).unwrap();
+        let op = model.synchronous_start(0.9, 1.0, 1.0).unwrap();
+        let lin = model.swing_analysis(&bases, j, &op, 1.0, 1.0).unwrap();
+        let s_rated = v.0["electrical.rated_power"];
+        let w0 = 4.0 * std::f64::consts::PI * 50.0 / poles;
+        let rated = s_rated * v.0["electrical.power_factor"] / w0;
+        let g = Fmu::new("swing");
+        assert_eq!(g.set_string("machine", name), FMI2_OK);
+        assert_eq!(g.set_real("T_hyd", rated), FMI2_OK);
+        g.init();
+        let angle0 = g.get_real("load_angle");
+        let h = 0.01;
+        let mut samples = Vec::new();
+        for k in 0..500 {
+            assert_eq!(g.set_real("T_hyd", if k < 5 { 1.1 * rated } else { rated }), FMI2_OK);
+            assert_eq!(g.step(k as f64 * h, h), FMI2_OK, "{:?}", g.log.messages());
+            if k >= 5 {
+                samples.push(((k + 1) as f64 * h, g.get_real("speed") - w0));
+            }
         }
+        let (f, zeta) = ringing(&samples);
+        eprintln!(
+            "{name} at rated torque: load angle {:.3} deg el. (operating point of the linearisation {:.3} deg el.), swing {f:.4} Hz, zeta {zeta:.4} (eigenvalue {:.4} Hz, {:.4}), H = {:.3} s",
+            angle0.to_degrees(),
+            op.delta.to_degrees(),
+            lin.frequency,
+            lin.damping_ratio,
+            0.5 * j * w0 * w0 / s_rated
+        );
+        assert!(
+            (f - lin.frequency).abs() < 0.01 * lin.frequency,
+            "{name}: {f} vs {}",
+            lin.frequency
+        );
+        assert!(
+            (zeta - lin.damping_ratio).abs() < 0.08 * lin.damping_ratio,
+            "{name}: {zeta} vs {}",
+            lin.damping_ratio
+        );
+        assert!((1.0..=2.0).contains(&f) && zeta >= 0.1, "{name}: {f} {zeta}");
+        assert!(
+            (20.0..=45.0).contains(&angle0.to_degrees()),
+            "{name}: {}",
+            angle0.to_degrees()
+        );
     }
-    let (f, zeta) = ringing(&samples);
-    eprintln!(
-        "default machine at rated torque: load angle {:.3} deg el. (operating point of the linearisation {:.3} deg el.), swing {f:.4} Hz, zeta {zeta:.4} (eigenvalue {:.4} Hz, {:.4}), H = {:.3} s",
-        angle0.to_degrees(),
-        op.delta.to_degrees(),
-        lin.frequency,
-        lin.damping_ratio,
-        0.5 * j * w0 * w0 / 111.1e6
-    );
-    assert!(
-        (f - lin.frequency).abs() < 0.01 * lin.frequency,
-        "{f} vs {}",
-        lin.frequency
-    );
-    assert!(
-        (zeta - lin.damping_ratio).abs() < 0.08 * lin.damping_ratio,
-        "{zeta} vs {}",
-        lin.damping_ratio
-    );
-    assert!((1.0..=2.0).contains(&f) && zeta >= 0.1, "{f} {zeta}");
-    assert!((20.0..=45.0).contains(&angle0.to_degrees()), "{}", angle0.to_degrees());
 }
 
 #[test]
