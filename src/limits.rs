@@ -122,3 +122,8 @@ pub const BEARING_MAP_THREADS: usize = 16;
 /// geometry of a sweep over a few machines while bounding the cache at 16 maps whatever a
 /// master instantiates.
 pub const BEARING_MAP_CACHE_ENTRIES: usize = 16;
+
+/// Passes of the study's balanced start (`study::frequency_regulation::Plant::new`): the
+/// turbine torque for P_el = P_0 is found by a fixed-point iteration on the stator loss, which
+/// contracts by the loss's share of the power (below 1 %) per pass, so a handful reach 1e-12.
+pub const STUDY_START_ITERATIONS: usize = 8;
