@@ -193,8 +193,8 @@ enum Op {
         on: bool,
         cat: Option<bool>,
     },
-    /// Functions the FMU does not provide: directional derivatives, input and output
-    /// derivatives, cancel step.
+    /// Functions the FMU does not provide (directional derivatives, output derivatives, cancel
+    /// step), and input derivatives of a value reference no FMU has.
     NotProvided(u8),
     /// A call with a null or a foreign (readable, zeroed) instance pointer.
     BadInstance {
@@ -916,6 +916,7 @@ fn call(insts: &mut [Inst; 2], k: usize, op: &Op, foreign: *mut c_void) -> Resul
             })?;
         }
         Op::NotProvided(f) => {
+            const UNKNOWN_VR: u32 = 0x7fff_0000;
             expect = wrong();
             let vr = 0u32;
             let x = 0.0f64;
@@ -924,7 +925,9 @@ fn call(insts: &mut [Inst; 2], k: usize, op: &Op, foreign: *mut c_void) -> Resul
             status = timed(&text, || unsafe {
                 match f {
                     0 => fmi2GetDirectionalDerivative(c, &vr, 1, &vr, 1, &x, &mut y),
-                    1 => fmi2SetRealInputDerivatives(c, &vr, 1, &order, &x),
+                    // every FMU of the product interpolates its real inputs
+                    // (canInterpolateInputs): here refused for a value reference none of them has
+                    1 => fmi2SetRealInputDerivatives(c, &UNKNOWN_VR, 1, &order, &x),
                     2 => fmi2GetRealOutputDerivatives(c, &vr, 1, &order, &mut y),
                     _ => fmi2CancelStep(c),
                 }
