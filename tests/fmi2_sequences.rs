@@ -979,7 +979,6 @@ fn call(insts: &mut [Inst; 2], k: usize, op: &Op, foreign: *mut c_void) -> Resul
             return Ok(());
         }
     }
-    let _ = alive;
     check(insts, k, &expect, status, n_before, &text)
 }
 
