@@ -1,4 +1,4 @@
-"""Thesis figures 4.1-4.3 (seed 000, ch. 4.3): pole forces and unbalanced magnetic pull of a
+"""Figures 4.1-4.3 of the licentiate thesis ([Lic, ch. 4.3]; docs/references.md): pole forces and unbalanced magnetic pull of a
 10-pole machine, 4000 integration points, rotor eccentric towards the pole at 0 deg,
 eps = 0 ... 50 %, from `hydrogenerator ump` with the Maxwell-stress model.
 
@@ -78,14 +78,14 @@ def main():
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "fig4_3_pole_force_vs_eps.png", dpi=120)
-    # Seed 001 Fig. 2.5: error of the linear approximation of the pull, F_nonlinear/F_linear - 1
+    # [G2, Fig. 2.5]: error of the linear approximation of the pull, F_nonlinear/F_linear - 1
     fig, ax = plt.subplots(figsize=(6, 3.6))
     ee = [e for e in eps if e > 0]
     ax.plot(ee, [res[e]["Fx"] / lin[e]["Fx"] - 1 for e in ee], "ko", label="Maxwell stress / linear law − 1")
     ax.plot(ee, [(1 - e * e) ** -1.5 - 1 for e in ee], "r-", label="(1 − ε²)^{−3/2} − 1")
     ax.set_xlabel("relative eccentricity ε")
     ax.set_ylabel("error of the linear model")
-    ax.set_title("Seed 001 Fig. 2.5: linear vs nonlinear magnetic pull")
+    ax.set_title("[G2] Fig. 2.5: linear vs nonlinear magnetic pull")
     ax.set_xlim(0, 0.42)
     ax.set_ylim(0, 0.35)
     ax.grid(alpha=0.3)

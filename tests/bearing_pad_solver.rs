@@ -100,7 +100,7 @@ fn pitch_periodicity_and_speed_scaling() {
     assert!((c1 - c3).norm() < 1e-8 * c1.norm());
 }
 
-/// Secant stiffness A(10) of the static (Ω = 0) coefficients reproduces the static film
+/// Secant stiffness [PaperA, eq. 10] of the static (Ω = 0) coefficients reproduces the static film
 /// force along a ray: c_b ∫₀^ε k_ξξ dζ = −F_ξ(ε) and c_b ∫₀^ε k_ηξ dζ = −F_η(ε).
 #[test]
 fn secant_of_static_stiffness_is_static_force() {

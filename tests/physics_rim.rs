@@ -198,7 +198,7 @@ fn tables_2_and_3_modes_at_0_and_50_hz() {
 
 /// The twist modes differ from the paper by design; prove the cause. Product: the tangential
 /// magnetic force acts on the pole face (moment arm R_p) and the poles' inertia is the true
-/// m_p (R + d_p)² + J_p. Seed: force on the rim node (arm R), lumped inertia m_p (R² + d_p²) + J_p.
+/// m_p (R + d_p)² + J_p. Paper B: force on the rim node (arm R), lumped inertia m_p (R² + d_p²) + J_p ([PaperB, App. B]).
 /// Rigid twist of the rim (plates soft) or of the whole rotor (plates stiff) on n k_mt.
 fn twist_check(m: &RimModel, mode: &RimMode, paper: f64) {
     let p = &m.p;
@@ -208,12 +208,12 @@ fn twist_check(m: &RimModel, mode: &RimMode, paper: f64) {
     let rim_j = rim * p.rim_radius.powi(2) + s.rho * s.inertia * 2.0 * std::f64::consts::PI * p.rim_radius;
     let hub_j = if mode.kind == "hub_twist" { p.hub_j } else { 0.0 };
     let j_true = hub_j + rim_j + n * (p.pole_mass * (p.rim_radius + p.pole_offset).powi(2) + p.pole_j);
-    let j_seed = hub_j + rim_j + n * (p.pole_mass * (p.rim_radius.powi(2) + p.pole_offset.powi(2)) + p.pole_j);
+    let j_lumped = hub_j + rim_j + n * (p.pole_mass * (p.rim_radius.powi(2) + p.pole_offset.powi(2)) + p.pole_j);
     let f = |k: f64, j: f64| (k / j).sqrt() / (2.0 * std::f64::consts::PI);
     let ours = f(n * p.mag_k_tangential * p.pole_face_radius.powi(2), j_true);
-    let seed = f(n * p.mag_k_tangential * p.rim_radius.powi(2), j_seed);
+    let printed = f(n * p.mag_k_tangential * p.rim_radius.powi(2), j_lumped);
     println!(
-        "VALIDATION|twist|{}|paper {paper:.4}|product {:.4}|closed form (face, true inertia) {ours:.4}|closed form (seed: node, lumped) {seed:.4}|hub.J used {hub_j:.4e}",
+        "VALIDATION|twist|{}|paper {paper:.4}|product {:.4}|closed form (face, true inertia) {ours:.4}|closed form (Paper B: node, lumped) {printed:.4}|hub.J used {hub_j:.4e}",
         mode.kind, mode.frequency_hz
     );
     assert!(
@@ -222,8 +222,8 @@ fn twist_check(m: &RimModel, mode: &RimMode, paper: f64) {
         mode.frequency_hz
     );
     if hub_j == 0.0 {
-        // soft plates: no unknown hub inertia, the seed's formula reproduces the paper
-        assert!(rel(seed, paper).abs() < 0.005, "{seed} vs {paper}");
+        // soft plates: no unknown hub inertia, Paper B's own formula reproduces the paper
+        assert!(rel(printed, paper).abs() < 0.005, "{printed} vs {paper}");
     }
 }
 

@@ -1,4 +1,4 @@
-//! The flexible-rim machine with speed and angle as states (MODEL.md §5): operating point,
+//! The flexible-rim machine with speed and angle as states (`docs/models.md#rim-speed`): operating point,
 //! electromechanical oscillation against the closed form, energy and angular momentum
 //! balances, run-up from standstill, load rejection, synchronisation after a grid-frequency
 //! step, and equivalence with the constant-speed model. Lines starting with `VALIDATION|` are
@@ -565,7 +565,7 @@ fn rigid_machine_run_up_is_exactly_t_over_j_and_load_rejection() {
     );
     assert!(worst < 1e-12, "{worst:e}");
     assert!(s.outputs().speed > 1.2 * s.p.speed(50.0));
-    // load rejection from the operating point (with the seed's unbalance): Ω̇ = T/J
+    // load rejection from the operating point (with the unbalance of [G2]): Ω̇ = T/J
     let mut s = krangfors(&[]);
     let closed = Inputs {
         t_hyd: 4e6,
@@ -602,7 +602,7 @@ fn rigid_machine_run_up_is_exactly_t_over_j_and_load_rejection() {
 #[test]
 fn rigid_machine_swing_and_energy_balance() {
     // 1 % T_hyd step: the swing at √(K_s/J)/2π with ζ = D/(2√(K_s J)) (the preset's damper:
-    // ζ = 0.10), and the energy balance with the seed's unbalance (rotor mass at 0.44 mm):
+    // ζ = 0.10), and the energy balance with the unbalance of [G2] (rotor mass at 0.44 mm):
     // E(t) − E(0) = ∫(T_hyd − T_el)Ω dt − ∫q̇ᵀCq̇ dt.
     let h = 5e-4;
     let mut s = krangfors(&[("solver.max_step", h), ("solver.rho_inf", 1.0)]);

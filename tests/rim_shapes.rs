@@ -1,6 +1,6 @@
 //! Shape deviations in the flexible-rim machine: the machine's one `[shapes]` table (the
-//! `ShapeSet` the rigid machine uses) enters the gap of every pole (MODEL.md §1.6, B(18),
-//! B(26); docs/magnetics.md "Shapes in the flexible rim").
+//! `ShapeSet` the rigid machine uses) enters the gap of every pole ([PaperB, eqs. 18, 26];
+//! `docs/models.md#rim-magnetic`, `docs/magnetics.md` "Shapes in the flexible rim").
 
 use hydrogenerator::machine::Machine;
 use hydrogenerator::mechanics::rim::{dof, magnetic, spec, RimModel, RimParams};

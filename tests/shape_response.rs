@@ -113,7 +113,7 @@ fn thesis_cases_forces_equal_moments_differ() {
         let fscale = two.harmonics[1].force[0].norm();
         for ((a, b), c) in two.harmonics.iter().zip(&mean.harmonics).zip(&upper.harmonics) {
             for i in 0..2 {
-                // forces: identical in the three cases (S(2.38)-(2.43): top rows equal)
+                // forces: identical in the three cases ([G2, eqs. 2.38–2.43]: top rows equal)
                 assert!((a.force[i] - b.force[i]).norm() < 1e-12 * fscale);
                 assert!((a.force[i] - c.force[i]).norm() < 1e-12 * fscale);
                 // mean shape: no bending moment
@@ -245,7 +245,7 @@ fn s_mag_force(v: &ParamValues, m: &Machine, q: &Vector4<f64>, th: f64) -> Vecto
 }
 
 /// Largest θx amplitude of the upper-half case with the stiffness built from the corrected
-/// flexibility (`slip = false`) or with the sign [G2, eq. S(2.6)] prints for the shaft part of
+/// flexibility (`slip = false`) or with the sign [G2, eq. 2.6] prints for the shaft part of
 /// a₂, and the largest x amplitude.
 fn upper_half_tilt(alpha: f64, case: f64, slip: bool) -> (f64, f64) {
     use hydrogenerator::solver::harmonic::harmonic_response;

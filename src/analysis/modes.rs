@@ -1,5 +1,5 @@
 //! Complex modes of M q̈ + C q̇ + K q = 0 from the first-order (state-space) form
-//! ẏ = A y, y = (q, q̇), A = [0 I; −M⁻¹K −M⁻¹C] (B(30)-(31), S(3.2)-(3.9)).
+//! ẏ = A y, y = (q, q̇), A = [0 I; −M⁻¹K −M⁻¹C] ([PaperB, eqs. 30–31], [G2, eqs. 3.2–3.9]).
 //!
 //! Conventions (as ROSS): for an eigenvalue λ = σ + iω_d, the natural frequency is |λ|, the
 //! damped frequency ω_d, the damping ratio ζ = −σ/|λ|. Real eigenvalues are overdamped (or

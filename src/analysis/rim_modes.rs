@@ -1,6 +1,6 @@
 //! Modes of the flexible-rim machine at an operating point, with a classification.
 //!
-//! State space ẏ = A y, y = (u, u̇), A = [0 I; −M⁻¹K −M⁻¹C] (B(30)) of the rotating-frame
+//! State space ẏ = A y, y = (u, u̇), A = [0 I; −M⁻¹K −M⁻¹C] ([PaperB, eq. 30]) of the rotating-frame
 //! matrices of [`crate::mechanics::rim`] — constant in time, so no "frozen-time" caveat (the
 //! paper's periodic matrices, its §4.1, do not arise). Eigenvalues and eigenvectors by faer's
 //! dense nonsymmetric eigendecomposition (nalgebra 0.35 gives no eigenvectors for

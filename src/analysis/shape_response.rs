@@ -1,13 +1,13 @@
 //! Steady response of the rigid 4-DOF machine to the magnetic loads of its shape deviations,
-//! by the state-vector method (thesis ch. 2.3 and 3.2, S(2.35)-(2.37), S(3.10)-(3.14)).
+//! by the state-vector method ([G2, ch. 2.3 and 3.2, eqs. 2.35–2.37, 3.10–3.14]).
 //!
 //! 1. The load of the shapes on the centred rotor, Q(Θ) at N rotor positions over one
 //!    revolution (the active magnetic model; [`RigidMagnetics::force`] at q = 0).
 //! 2. Its DFT: Q(Θ) = Re Σ_{k=0}^{K} Q̂_k e^{ikΘ}, Q̂_0 = (1/N) Σ Q_j,
-//!    Q̂_k = (2/N) Σ Q_j e^{−ikΘ_j} (S(2.35)); the thesis keeps K = 36. Only multiples of the
-//!    speed occur because the load is periodic in Θ (S(2.36)-(2.37)).
+//!    Q̂_k = (2/N) Σ Q_j e^{−ikΘ_j} ([G2, eq. 2.35]); [G2] keeps K = 36. Only multiples of the
+//!    speed occur because the load is periodic in Θ ([G2, eqs. 2.36–2.37]).
 //! 3. One complex solve per harmonic: (K − e²K_m − (kω)²M + ikω(C + ωG)) Q̂_r,k = Q̂_k
-//!    (S(3.12)-(3.13) in complex form; `solver::harmonic`), q(t) = Re Σ Q̂_r,k e^{ikωt} (S(3.14)).
+//!    ([G2, eqs. 3.12–3.13] in complex form; `solver::harmonic`), q(t) = Re Σ Q̂_r,k e^{ikωt} ([G2, eq. 3.14]).
 //!
 //! Linear model: exact (the shape load does not depend on q). Maxwell model: the load at
 //! q = 0 with the tangent e²K_m for the motion — the coupling of the motion with the shapes
@@ -138,7 +138,7 @@ impl ShapeResponse {
         (q, v)
     }
 
-    /// Load reconstructed from the harmonics at rotor angle Θ (S(2.37)).
+    /// Load reconstructed from the harmonics at rotor angle Θ ([G2, eq. 2.37]).
     pub fn load_at(&self, theta: f64) -> Vector4<f64> {
         let mut f = Vector4::zeros();
         for h in &self.harmonics {

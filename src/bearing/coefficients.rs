@@ -1,5 +1,5 @@
 //! Local-frame coefficients of an N-pad bearing with their periodic load-angle dependence,
-//! Paper A eqs. (1)-(8) (thesis eqs. 2.1-2.8), written for any N.
+//! [PaperA, eqs. 1–8] ([Lic, eqs. 2.1–2.8]), written for any N.
 //!
 //! Rotating the journal position by one pad pitch 2π/N maps the bearing onto itself, so in
 //! the local frame (ξ along the journal displacement, η across) every coefficient is
@@ -10,7 +10,7 @@
 //!   k_ηξ = (K⁺+K⁻)/2 − (K⁺−K⁻)/2 · sin ψ,   k_ηη = (K⁺+K⁻)/2 − (K⁺−K⁻)/2 · cos ψ,
 //!
 //! and the same four for damping, each coefficient with its own K⁺ = k^max(ε) and
-//! K⁻ = k^min(ε). (The seed's equation text is garbled; the signs of the sine and cosine
+//! K⁻ = k^min(ε). (The signs of the sine and cosine
 //! terms only decide which of the pair is called "max": [`crate::bearing::map`] projects the
 //! pad solver's coefficients onto exactly these shapes, so the pair is consistent with them.
 //! The direct terms are extremal at load-on-pad and load-between-pads, the cross terms
@@ -51,7 +51,7 @@ impl Coefficient {
         (self as usize) < 4
     }
 
-    /// Shape function s(ψ) of A(1)-(8) and its derivative ds/dψ.
+    /// Shape function s(ψ) of [PaperA, eqs. 1–8] and its derivative ds/dψ.
     #[inline]
     pub fn shape(self, cos_psi: f64, sin_psi: f64) -> (f64, f64) {
         match (self as usize) % 4 {

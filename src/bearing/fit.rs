@@ -1,6 +1,6 @@
 //! Eccentricity dependence of k^max and k^min: a table with monotone cubic interpolation,
 //! or Paper A's exponential fit k(ε) = a e^{bε} + c e^{dε}, both with exact secant
-//! integrals (A(10)).
+//! integrals ([PaperA, eq. 10]).
 
 use super::secant;
 use super::BearingError;

@@ -1,14 +1,14 @@
 //! Paper A's time-domain bearing force law with its exact tangent.
 //!
 //! At the journal displacement e = (x, y) and velocity v (relative to the bearing housing):
-//! ε = |e|/c_b, α = atan2(y, x), T = T(α) (A(11)), local displacement T e = (|e|, 0),
-//! local velocity w = T v, and (A(12)-(13))
+//! ε = |e|/c_b, α = atan2(y, x), T = T(α) ([PaperA, eq. 11]), local displacement T e = (|e|, 0),
+//! local velocity w = T v, and ([PaperA, eqs. 12–13])
 //!
 //!   F = −Tᵀ [K_eq(ε, α) T e + C(ε, α) T v] = −K_T e − C_T v,
 //!
-//! K_eq: the secant stiffness A(10) of the local coefficients A(1)-(4), C: the local damping
-//! A(5)-(8) at the current ε (the damping force is linear in the velocity at the current
-//! position; `secant_damping` applies A(10) to the damping as well, as one reading of
+//! K_eq: the secant stiffness [PaperA, eq. 10] of the local coefficients [PaperA, eqs. 1–4], C: the local damping
+//! [PaperA, eqs. 5–8] at the current ε (the damping force is linear in the velocity at the current
+//! position; `secant_damping` applies [PaperA, eq. 10] to the damping as well, as one reading of
 //! Paper A's text does). Stiffness scales with ω/ω_ref (see [`super::map`]).
 //!
 //! The tangent (∂F/∂e, ∂F/∂v) for the implicit integrator is the exact derivative of this
@@ -32,7 +32,7 @@ pub struct BearingState {
     pub dfdv: Matrix2<f64>,
     pub eps: f64,
     pub alpha: f64,
-    /// Fixed-frame secant stiffness K_T and damping C_T of A(12)-(13).
+    /// Fixed-frame secant stiffness K_T and damping C_T of [PaperA, eqs. 12–13].
     pub k_fixed: Matrix2<f64>,
     pub c_fixed: Matrix2<f64>,
     /// ε beyond the coefficient data.

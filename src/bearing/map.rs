@@ -3,7 +3,7 @@
 //!
 //! Map: for every ε on a grid and M load angles spread uniformly over one pad pitch
 //! (α_m = θ₀ + 2π m/(N M) − π/N), the fixed-frame reduced coefficients are turned to the
-//! local frame, K_B = T K_T Tᵀ (inverse of A(12)). Projection on A(1)-(8): with the shape
+//! local frame, K_B = T K_T Tᵀ (inverse of [PaperA, eq. 12]). Projection on [PaperA, eqs. 1–8]: with the shape
 //! s_ij(ψ) of coefficient ij ([`Coefficient::shape`]), ψ = N(α − θ₀),
 //!
 //!   mean = (1/M) Σ_m k(α_m),  amplitude = (2/M) Σ_m k(α_m) s(ψ_m),  K± = mean ± amplitude,
@@ -45,7 +45,7 @@ pub struct CoefficientMap {
     pub pad_force: Vec<Vec<Vec<f64>>>,
 }
 
-/// Rotation T(α) of A(11).
+/// Rotation T(α) of [PaperA, eq. 11].
 pub fn rotation(alpha: f64) -> Matrix2<f64> {
     let (s, c) = alpha.sin_cos();
     Matrix2::new(c, s, -s, c)
@@ -217,7 +217,7 @@ impl CoefficientMap {
         self.pads as f64 * (self.alpha[ia] - self.first_pivot)
     }
 
-    /// K± of every coefficient at every ε (projection on the shapes of A(1)-(8)).
+    /// K± of every coefficient at every ε (projection on the shapes of [PaperA, eqs. 1–8]).
     pub fn max_min(&self) -> Vec<MaxMin> {
         let m = self.alpha.len() as f64;
         (0..self.eps.len())
@@ -240,7 +240,7 @@ impl CoefficientMap {
     }
 
     /// Largest difference, over the map, between the solver's coefficient and the
-    /// first-harmonic model of A(1)-(8), relative to the largest |k| of that coefficient at
+    /// first-harmonic model of [PaperA, eqs. 1–8], relative to the largest |k| of that coefficient at
     /// the same ε (and 1e-3 of the largest direct coefficient there, so a cross term that is
     /// zero does not divide by zero).
     pub fn harmonic_residual(&self) -> [f64; 8] {

@@ -1,4 +1,4 @@
-//! Tilting-pad guide bearings of vertical machines (thesis ch. 2, Paper A; `MODEL.md` §3).
+//! Tilting-pad guide bearings of vertical machines ([Lic, ch. 2], [PaperA]; `docs/models.md#bearings`).
 //!
 //! Two layers:
 //!
@@ -9,10 +9,10 @@
 //!    (Lund's pad-assembly method). It produces the coefficients at any journal position,
 //!    and from them the k^max/k^min(ε) curves of the time-domain model.
 //! 2. **Time-domain force law** ([`force`]): Paper A's model. Local-frame coefficients
-//!    with the N-pad periodic load-angle dependence A(1)-(8) ([`coefficients`]), their
+//!    with the N-pad periodic load-angle dependence [PaperA, eqs. 1–8] ([`coefficients`]), their
 //!    ε-dependence from a table or the exponential fit a e^{bε} + c e^{dε} ([`fit`]), the
-//!    secant (equivalent) stiffness A(10) ([`secant`]) and the transformation to the fixed
-//!    frame A(11)-(13), evaluated at every solver step with its exact tangent.
+//!    secant (equivalent) stiffness [PaperA, eq. 10] ([`secant`]) and the transformation to the fixed
+//!    frame [PaperA, eqs. 11–13], evaluated at every solver step with its exact tangent.
 //!
 //! # Frames and signs (used everywhere in this module)
 //! Fixed frame (x, y), z up, the journal spins at ω > 0 about +z (counter-clockwise seen

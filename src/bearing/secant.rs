@@ -1,12 +1,12 @@
 //! Secant ("equivalent") linearisation of an eccentricity-dependent coefficient,
-//! Paper A eq. (10) (thesis Fig. 2.4):
+//! [PaperA, eq. 10] ([Lic, Fig. 2.4]):
 //!
 //!   k_eq(ε, α) = (1/ε) ∫₀^ε k(ζ, α) dζ.
 //!
 //! Why: along a ray of fixed load angle the film force grows as F(ε) = c_b ∫₀^ε k(ζ) dζ when k
 //! is the tangent stiffness dF/de, so F = k_eq · e: the secant stiffness times the
 //! displacement is the force, which the equation of motion M ü + C u̇ + K u = F needs.
-//! Because A(1)-(8) are linear in K⁺ and K⁻, k_eq has the same form with K⁺_eq, K⁻_eq.
+//! Because [PaperA, eqs. 1–8] are linear in K⁺ and K⁻, k_eq has the same form with K⁺_eq, K⁻_eq.
 //!
 //! For the time-domain tangent the derivative is d k_eq/dε = (k(ε) − k_eq(ε))/ε, with the
 //! limit k'(0)/2 at ε → 0.

@@ -147,7 +147,7 @@ macro_rules! bearing_specs {
                 concat!($p, ".secant_damping"),
                 false,
                 concat!(
-                    "Apply the secant average A(10) to the damping of the ",
+                    "Apply the secant average [PaperA, eq. 10] to the damping of the ",
                     $what,
                     " bearing too (default: stiffness only)."
                 ),

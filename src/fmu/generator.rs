@@ -630,7 +630,13 @@ const SECTION_LAWS: &[u8; 4] = b"LAWS";
 const SECTION_SIM: &[u8; 4] = b"SIM ";
 const SECTION_INPUTS: &[u8; 4] = b"INPX";
 /// Every section this binary reads; any other is refused.
-const SECTIONS: [&[u8; 4]; 5] = [SECTION_VALUES, SECTION_MACHINE, SECTION_LAWS, SECTION_SIM, SECTION_INPUTS];
+const SECTIONS: [&[u8; 4]; 5] = [
+    SECTION_VALUES,
+    SECTION_MACHINE,
+    SECTION_LAWS,
+    SECTION_SIM,
+    SECTION_INPUTS,
+];
 
 /// Factory registered with the FMI layer.
 pub struct GeneratorFactory;

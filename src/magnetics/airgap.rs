@@ -1,7 +1,7 @@
 //! Air-gap geometry of a rigid eccentric rotor: gap function, permeance and the closed-form
-//! pull it implies (thesis ch. 4.2, Guo et al.; MODEL.md §4).
+//! pull it implies ([Lic, ch. 4.2] after Guo et al.; `docs/models.md#magnetics-airgap`).
 //!
-//! # Gap and permeance (4.1)-(4.3)
+//! # Gap and permeance [Lic, eqs. 4.1–4.3]
 //! A rotor displaced by e = ε δ₀ in the direction θ leaves the gap
 //! δ(α) = δ₀ (1 − ε cos(α − θ)) (to first order in δ₀/R). Its permeance per unit area
 //! Λ(α) = μ₀/δ(α) has the Fourier series Λ = Λ₀ + Σ_{k≥1} Λ_k cos k(α − θ) with
@@ -30,7 +30,7 @@ use std::f64::consts::PI;
 /// Vacuum permeability μ₀ [H/m] (the classical value 4π·10⁻⁷; the SI 2019 value differs by 1e-10).
 pub const MU0: f64 = 4e-7 * PI;
 
-/// Gap of the rigid eccentric rotor, δ(α) = δ₀(1 − ε cos(α − θ)) (4.1).
+/// Gap of the rigid eccentric rotor, δ(α) = δ₀(1 − ε cos(α − θ)) [Lic, eq. 4.1].
 pub fn eccentric_gap(delta0: f64, eps: f64, theta: f64, alpha: f64) -> f64 {
     delta0 * (1.0 - eps * (alpha - theta).cos())
 }
@@ -44,7 +44,7 @@ pub fn rho(eps: f64) -> f64 {
     }
 }
 
-/// Fourier coefficient Λ_k of the permeance μ₀/δ of the eccentric gap (4.3), 0 ≤ ε < 1.
+/// Fourier coefficient Λ_k of the permeance μ₀/δ of the eccentric gap [Lic, eq. 4.3], 0 ≤ ε < 1.
 pub fn permeance_coefficient(delta0: f64, eps: f64, k: u32) -> f64 {
     let s = (1.0 - eps * eps).sqrt();
     if k == 0 {

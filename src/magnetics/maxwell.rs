@@ -1,22 +1,23 @@
 //! Normal Maxwell stress of the fundamental air-gap field, integrated per pole and in total
-//! (thesis ch. 4.2-4.3, eqs. (4.4)-(4.8); MODEL.md §4).
+//! ([Lic, ch. 4.2–4.3, eqs. 4.4–4.8]; `docs/models.md#magnetics-maxwell`).
 //!
 //! # Field
-//! B(α) = Λ(α) F(α, t) with the fundamental MMF F = F̂ cos(p(α − Θ)) (4.4), p = n/2 pole
+//! B(α) = Λ(α) F(α, t) with the fundamental MMF F = F̂ cos(p(α − Θ)) [Lic, eq. 4.4], p = n/2 pole
 //! pairs, Θ the rotor angle (a synchronous machine's field turns with its poles; pole j,
 //! j = 0…n−1, sits at the rotor-fixed angle θ_j = 2πj/n, a maximum of |F|). The permeance is
-//! taken directly as Λ = μ₀/δ(α) for any gap δ(α) (the Fourier form (4.2)-(4.3) of the
+//! taken directly as Λ = μ₀/δ(α) for any gap δ(α) (the Fourier form [Lic, eqs. 4.2–4.3] of the
 //! eccentric gap is in [`super::airgap`] and tested equal). F̂ is fixed by the flux density
 //! amplitude B₀ at the nominal gap δ₀: μ₀F̂/δ₀ = B₀, so B = B₀ (δ₀/δ) cos(p(α − Θ)), with the
 //! amplitude optionally limited by [`Saturation`].
 //!
 //! # Stress and force
-//! σ = B²/(2μ₀) (4.5) pulls the rotor surface radially towards the stator. The force on the
-//! rotor is F = ∫ σ ê_r(α) R L dα (4.6), discretised by the midpoint rule with N = n·m points
-//! (m per pole) starting at a pole edge, P(α_k) = σ(α_k) R L Δα (4.7)-(4.8); the points of
+//! σ = B²/(2μ₀) [Lic, eq. 4.5] pulls the rotor surface radially towards the stator. The force on the
+//! rotor is F = ∫ σ ê_r(α) R L dα [Lic, eq. 4.6], discretised by the midpoint rule with N = n·m points
+//! (m per pole) starting at a pole edge, P(α_k) = σ(α_k) R L Δα [Lic, eqs. 4.7–4.8]; the points of
 //! pole j are those inside its sector θ_j ± π/n, so the pole forces add up to the total
 //! exactly. Over the whole circle the midpoint rule of a smooth periodic integrand converges
-//! exponentially; per pole it is second order (tested).
+//! exponentially; per pole it is at least second order, fourth order here because the
+//! integrand and its slope vanish at the pole edges (tested).
 //!
 //! # Axial direction (4-DOF rotor)
 //! For a tilted rotor or shapes that differ between the upper and lower rim edge the gap

@@ -1,4 +1,4 @@
-//! Saturation of the air-gap flux density (thesis ch. 4.3.1).
+//! Saturation of the air-gap flux density ([Lic, ch. 4.3.1]).
 //!
 //! The thesis only states the effect: where the gap narrows, the iron saturates and leakage
 //! grows, so the flux density — and with it the pull — cannot grow without bound; it flattens

@@ -241,7 +241,7 @@ pub enum ShapeCase {
     Mean,
     /// The upper edge carries the whole, the lower none: upper = upper + lower (= twice the
     /// mean), so the total force is that of the mean case but it acts on the upper half only
-    /// ("mean shape deviation on the upper half", S(2.42)-(2.43)).
+    /// ("mean shape deviation on the upper half", [G2, eqs. 2.42–2.43]).
     UpperOnly,
 }
 
@@ -335,7 +335,7 @@ impl ShapeSet {
     }
 
     /// Gap reduction Δgap = Δr(θ) − Δs(α) at stator angle α facing the rotor-fixed angle θ,
-    /// at edge e (S(2.26)). The reusable evaluation for any rotor model: a flexible rim
+    /// at edge e ([G2, eq. 2.26]). The reusable evaluation for any rotor model: a flexible rim
     /// calls it at every pole, θ = θ_j, α = the pole's stator angle.
     pub fn gap_reduction(&self, alpha: f64, theta: f64, e: Edge) -> f64 {
         self.rotor_deviation(theta, e) - self.stator_deviation(alpha, e)

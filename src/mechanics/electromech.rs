@@ -1,17 +1,17 @@
 //! Grid-synchronous electromagnetic torque on the rotor (the speed state of `docs/models.md`;
-//! the linear law of [PaperB, B(21)-(28)]).
+//! the linear law of [PaperB, eqs. 21–28]).
 //!
 //! The stator field turns at ω_s = 4π f_grid / n (mechanical rad/s), Θ_s = ∫ω_s dt. With the
 //! rotor angle Θ, the mechanical angle of the rotor ahead of the field is ψ = Θ − Θ_s and the
 //! electrical load angle δ = p ψ, p = n/2 pole pairs.
 //!
 //! Torque-angle characteristic (opposing the rotor's lead, i.e. braking a generator):
-//! - linear (Paper B, B(21)-(28)): the tangential pole force F_t = −k_mt·R_p ψ per pole gives
+//! - linear ([PaperB, eqs. 21–28]): the tangential pole force F_t = −k_mt·R_p ψ per pole gives
 //!   T = K_s ψ with K_s = n k_mt R_p² — the small-angle form of
 //! - sinusoidal: T = T_max sin(p ψ), T_max = K_s / p, so that both have the same stiffness
 //!   K_s at ψ = 0 and the same torque at small load angles.
 //!
-//! Damper windings add D_d (Ω − ω_s) ("strongly damped", thesis ch. 4.4). With the breaker open
+//! Damper windings add D_d (Ω − ω_s) ("strongly damped", [Lic, ch. 4.4]). With the breaker open
 //! there is no electrical torque (the radial pull of the excitation stays).
 
 use serde::Serialize;

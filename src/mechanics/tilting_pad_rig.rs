@@ -1,5 +1,5 @@
 //! The vertical test rig of Paper A: a rigid rotor on two tilting-pad guide bearings whose
-//! housings sit on brackets (Paper A §2.1, eqs. (14)-(16); `MODEL.md` §3).
+//! housings sit on brackets ([PaperA, §2.1, eqs. 14–16]; `docs/models.md#paper-a-rig`).
 //!
 //! # Degrees of freedom
 //! q = (x, y, θx, θy, x_u, y_u, x_l, y_l): the rotor's centre of mass (at the disc, which is
@@ -14,7 +14,7 @@
 //! e_u = (x + a θy − x_u, y − a θx − y_u), e_l = (x − a θy − x_l, y + a θx − y_l), i.e.
 //! e = B q. The film force F(e, ė) of each bearing acts on the journal and, reversed, on the
 //! housing: generalised force Bᵀ F (virtual work), tangent Bᵀ (∂F/∂e) B and Bᵀ (∂F/∂ė) B.
-//! Unbalance (A(14)): m_u r Ω² (cos Θ, sin Θ) at the disc.
+//! Unbalance ([PaperA, eq. 14]): m_u r Ω² (cos Θ, sin Θ) at the disc.
 //!
 //! The housings are massless in Paper A. A small housing mass m_h (a documented assumption)
 //! keeps the equations an ODE for the integrator; the bracket mode √(k_br/m_h) is two orders
@@ -208,7 +208,7 @@ impl RigParams {
         [bu, bl]
     }
 
-    /// Unbalance force m_u r Ω² at rotor angle Θ (A(14)).
+    /// Unbalance force m_u r Ω² at rotor angle Θ ([PaperA, eq. 14]).
     pub fn unbalance(&self, theta: f64) -> nalgebra::DVector<f64> {
         let f = self.unbalance_mass * self.unbalance_radius * self.speed * self.speed;
         let a = theta + self.unbalance_angle;

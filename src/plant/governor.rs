@@ -2,9 +2,9 @@
 //! position limits (HYGOV-like structure and defaults).
 //!
 //! Per unit, speed deviation Δω = (ω − ω_ref)/ω_ref filtered by 1/(1 + T_f s):
-//! - error e = −Δω_f − R (g − g_ref) + Δp_ref, R the permanent droop, g the gate position,
+//! - error e = −Δω_f − R (g − g_ref), R the permanent droop, g the gate position,
 //!   g_ref the gate at the set-point (so that Δω = −R (g − g_ref) in steady state);
-//! - command c = g_ref + K_p e + ∫K_i e dt + K_d de_f/dt (derivative on the filtered speed);
+//! - command c = g_ref + K_p e + ∫K_i e dt − K_d dΔω_f/dt (derivative on the filtered speed);
 //! - servo ġ = clamp((c − g)/T_g, ±VELM), g ∈ [G_min, G_max]; the integral is frozen while the
 //!   gate sits on a limit and the error pushes it further (anti-windup).
 //!

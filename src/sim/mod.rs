@@ -87,7 +87,9 @@ impl Inputs {
             v_grid: r.f64()?,
             grid_angle: r.f64()?,
         };
-        if ![i.f_grid, i.excitation, i.t_hyd, i.v_grid, i.grid_angle].iter().all(|x| x.is_finite())
+        if ![i.f_grid, i.excitation, i.t_hyd, i.v_grid, i.grid_angle]
+            .iter()
+            .all(|x| x.is_finite())
             || i.f_grid < 0.0
             || i.excitation < 0.0
             || i.v_grid < 0.0

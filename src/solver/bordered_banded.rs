@@ -19,8 +19,8 @@
 //! Pivoting inside the band is omitted: the matrices solved here (effective matrices
 //! (1−α_m)M + γ'C + β'K of the generalized-α method, and the static stiffness of a ring
 //! clamped at node 0) have a positive definite symmetric part, for which Gaussian elimination
-//! without pivoting is stable (Golub & Van Loan, *Matrix Computations*, §4.4 "positive definite
-//! systems" — the result holds for nonsymmetric A with A + Aᵀ positive definite). A zero or
+//! without pivoting is stable ([GVL, ch. 4], positive definite systems — the result holds for
+//! nonsymmetric A with A + Aᵀ positive definite). A zero or
 //! tiny pivot is reported as [`SingularError`].
 
 use nalgebra::{ComplexField, DMatrix, DVector, Matrix3, SMatrix, SVector};

@@ -1,9 +1,9 @@
-//! Steady-state response to harmonic forcing (state-vector method, S(3.10)-(3.14)).
+//! Steady-state response to harmonic forcing (state-vector method, [G2, eqs. 3.10–3.14]).
 //!
 //! For M q̈ + C q̇ + K q = Re(F̂ e^{iΩt}) the periodic particular solution is
 //! q(t) = Re(Q̂ e^{iΩt}) with (K − Ω²M + iΩC) Q̂ = F̂ — one complex linear solve per
 //! harmonic. This is the same solution the thesis writes in real form as
-//! q = a sin Ωt + b cos Ωt (S(3.11)-(3.13)).
+//! q = a sin Ωt + b cos Ωt ([G2, eqs. 3.11–3.13]).
 
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;

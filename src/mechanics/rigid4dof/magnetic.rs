@@ -1,4 +1,4 @@
-//! Magnetic forces and moments on the rigid 4-DOF rotor ([G2, eqs. S(2.19)-(2.43)], [Lic, ch. 4];
+//! Magnetic forces and moments on the rigid 4-DOF rotor ([G2, eqs. 2.19–2.43], [Lic, ch. 4];
 //! coordinates of [`super`]: z up, dx/dz = θy, dy/dz = −θx), next to the machine they load
 //! (as the flexible rim's `magnetic` and `maxwell`), built on the machine-independent air-gap
 //! field of [`crate::magnetics`].
@@ -9,11 +9,11 @@
 //! # Linear model (thesis)
 //! Q = e² (K_m q + Q_shape(Θ)): K_m is the distributed negative stiffness of
 //! `Rigid4DofParams::magnetic_stiffness`; the shapes act per pole with the stiffness
-//! 2k_m/n of the whole pole (S(2.32)), split into the upper and lower half (k_m/n each), the
+//! 2k_m/n of the whole pole ([G2, eq. 2.32]), split into the upper and lower half (k_m/n each), the
 //! upper shape acting at the lever l + l_s and the lower at l − l_s (l_s = `shape.lever_ratio`·h,
 //! thesis h/3):
 //! Q_shape = Σ_{edge} Σ_j (k_m/n) Δgap_edge(ψ_j, θ_j) ê(ψ_j) with its moments, ψ_j = Θ + θ_j
-//! (S(2.33)-(2.34), (2.40)-(2.41)). The upper and lower forces add, so forces are the same for
+//! ([G2, eqs. 2.33–2.34, 2.40–2.41]). The upper and lower forces add, so forces are the same for
 //! the mean shape and for two shapes; only the moments differ.
 //!
 //! # Maxwell model
@@ -153,7 +153,7 @@ impl RigidMagnetics {
         self.config.model
     }
 
-    /// Per-pole radial stiffness of the linear law, 2k_m/n (S(2.32)).
+    /// Per-pole radial stiffness of the linear law, 2k_m/n ([G2, eq. 2.32]).
     pub fn pole_stiffness(&self) -> f64 {
         2.0 * self.config.k_m / self.geom.poles as f64
     }

@@ -1,6 +1,6 @@
 //! Rigid generator rotor on a massless flexible shaft: 4 degrees of freedom.
 //!
-//! Source: [G2, eqs. S(2.1)-(2.25)], re-derived here (summary in `docs/models.md`); the sign
+//! Source: [G2, eqs. 2.1–2.25], re-derived here (summary in `docs/models.md`); the sign
 //! the thesis prints for the shaft term of a₂ is a slip, corrected below.
 //!
 //! # Coordinates
@@ -21,13 +21,13 @@
 //! a₃ = L(1 − 3ζ(1−ζ))/(3EI) + (1/k_a + 1/k_b)/L²
 //!
 //! (the beam slope at a load point is P·a·b·(b−a)/(3EIL): the shaft and bearing parts of a₂
-//! have opposite signs for an off-centre rotor; [G2, eq. S(2.6)] prints both with the same sign).
+//! have opposite signs for an off-centre rotor; [G2, eq. 2.6] prints both with the same sign).
 //! K_p = A⁻¹ = [k₁ k₂; k₂ k₃]. The y–z plane is the same with (y, −θx) for (x, θy):
 //!
 //! K = [k₁ 0 0 k₂; 0 k₁ −k₂ 0; 0 −k₂ k₃ 0; k₂ 0 0 k₃].
 //!
 //! # Damping
-//! As S(2.10)-(2.14): the same construction with the bearing dampers only (EI → ∞ and
+//! As [G2, eqs. 2.10–2.14]: the same construction with the bearing dampers only (EI → ∞ and
 //! k → c). This is exact for a rigid shaft and an approximation otherwise (the dampers sit
 //! behind the shaft flexibility); documented in `docs/models.md`.
 //!
@@ -35,18 +35,18 @@
 //! T = ½m(ẋ²+ẏ²) + ½J_d(θ̇x²+θ̇y²) + ½J_pω² + J_pω(…) gives, from the angular momentum
 //! H ≈ (J_d θ̇x + J_p ω θy, J_d θ̇y − J_p ω θx, J_p ω): M_x = J_d θ̈x + J_p ω θ̇y,
 //! M_y = J_d θ̈y − J_p ω θ̇x, i.e. a skew matrix ωG with G[θx,θy] = J_p, G[θy,θx] = −J_p
-//! (S(2.2)). The pole ring (mass m_p, its centre at axial offset l from the disc) adds
+//! ([G2, eq. 2.2]). The pole ring (mass m_p, its centre at axial offset l from the disc) adds
 //! ½m_p|ẋ + l θ̇y|² + ½m_p|ẏ − l θ̇x|², i.e. m_p to the mass, m_p l² to J_d **and** the
-//! coupling terms ±m_p l between translation and tilt that S(2.16) drops (§6.3 analogue).
+//! coupling terms ±m_p l between translation and tilt that [G2, eq. 2.16] drops (`docs/models.md#correction-g2-pole-ring`).
 //!
-//! # Magnetic stiffness (S(2.19)-(2.25))
+//! # Magnetic stiffness ([G2, eqs. 2.19–2.25])
 //! A radial pull k_m/h per unit height over the pole ring ξ ∈ [l − h/2, l + h/2] acting on the
 //! local displacement (x + ξθy, y − ξθx) integrates to
 //! F_x = k_m(x + l θy), M_y = k_m(l x + Γ θy), F_y = k_m(y − l θx), M_x = k_m(−l y + Γ θx),
 //! Γ = [(h/2 + l)³ + (h/2 − l)³]/(3h); all scaled by excitation². It is a negative stiffness:
 //! the equation of motion is M q̈ + (C + ωG) q̇ + (K − e²K_m) q = F.
 //!
-//! # Unbalance (S(2.15))
+//! # Unbalance ([G2, eq. 2.15])
 //! F = m_u r ω² (cos(Θ + φ_u), sin(Θ + φ_u), 0, 0), Θ the rotor angle.
 
 pub mod magnetic;
@@ -348,7 +348,7 @@ impl Rigid4DofParams {
         self.j_p + self.unbalance_mass * self.unbalance_radius * self.unbalance_radius
     }
 
-    /// Mechanical speed ω = 4π f / n of an n-pole machine on a grid of frequency f (B(32)).
+    /// Mechanical speed ω = 4π f / n of an n-pole machine on a grid of frequency f ([PaperB, eq. 32]).
     pub fn speed(&self, f_grid: f64) -> f64 {
         4.0 * std::f64::consts::PI * f_grid / self.pole_count as f64
     }
@@ -405,7 +405,7 @@ impl Rigid4DofParams {
         Self::expand(&kp)
     }
 
-    /// Bearing damping C (S(2.10)-(2.14)).
+    /// Bearing damping C ([G2, eqs. 2.10–2.14]).
     pub fn damping(&self) -> Matrix4<f64> {
         if self.c_a == 0.0 {
             return Matrix4::zeros();
@@ -451,7 +451,7 @@ impl Rigid4DofParams {
         g
     }
 
-    /// Γ = [(h/2 + l)³ + (h/2 − l)³]/(3h) (S(2.25)).
+    /// Γ = [(h/2 + l)³ + (h/2 − l)³]/(3h) ([G2, eq. 2.25]).
     pub fn gamma(&self) -> f64 {
         let (h, l) = (self.pole_height, self.pole_offset);
         ((h / 2.0 + l).powi(3) + (h / 2.0 - l).powi(3)) / (3.0 * h)

@@ -10,7 +10,7 @@
 //! variable-speed model of [`super::speed`] reduces to); the turbine torque and the speed
 //! state live there.
 //!
-//! (B(29) with every term re-derived; see the module root for the inertia formula). Bearings,
+//! ([PaperB, eq. 29] with every term re-derived; see the module root for the inertia formula). Bearings,
 //! isotropic in the fixed frame, give on the rotating axes −k h − c(ḣ + Ω S h): C_B = c I and
 //! K_B = k I + cΩ S (the skew part is the rotating-frame image of stationary damping).
 //!
@@ -59,7 +59,7 @@ pub struct RimModel {
     pub gyro: RingArrow<f64>,
     /// First moment F_c = Σ m Lᵀp₀ (centrifugal load Ω²F_c).
     pub f_cent: DVector<f64>,
-    /// Rim elasticity (with the seed's K_extra when `rim.paper_k_extra`).
+    /// Rim elasticity (with Paper B's K_extra, [PaperB, eq. 7], when `rim.paper_k_extra`).
     pub k_rim: RingArrow<f64>,
     pub k_plates: RingArrow<f64>,
     /// Magnetic stiffness and damping at excitation 1.

@@ -11,7 +11,7 @@
 //!
 //! (linear theory of a curved Timoshenko beam: extension, shear, bending; e.g. Rao,
 //! *Vibration of Continuous Systems*, 2nd ed., §12 (curved beams and rings); the same
-//! strains as Wu & Chiang (2003) used by the seed, ch. 3.2.2). A rigid translation
+//! strains as Wu & Chiang [WC03] used in [Lic, ch. 3.2.2]). A rigid translation
 //! (u, v) = (a cos φ, −a sin φ) and a rigid rotation (u, v, ψ) = (0, Rβ, β) give ε = γ = κ = 0.
 //! The centreline rotation is χ = (v − u′)/R = ψ − γ.
 //! Strain energy U = ½∫(EA ε² + k_s G A γ² + EI κ²) R dφ; kinetic energy
@@ -222,7 +222,7 @@ impl CurvedBeam {
         }
     }
 
-    /// The seed's K_extra (B(7), eq. 3.10) for this element: with δθ = δα + γ δr per node
+    /// Paper B's K_extra ([PaperB, eq. 7]; `docs/models.md#rim-k-extra`) for this element: with δθ = δα + γ δr per node
     /// (γ = element angle), K_e + K_extra = SᵀK_eS, S = I + γ e_v e_uᵀ per node.
     pub fn k_extra(&self) -> Mat6 {
         let mut s = Mat6::identity();
@@ -312,7 +312,7 @@ mod tests {
     }
 
     #[test]
-    fn seed_k_extra_breaks_rigid_translation() {
+    fn paper_k_extra_breaks_rigid_translation() {
         // K + K_extra = SᵀKS is congruent to K: still three zero eigenvalues, but their vectors
         // are S⁻¹(rigid motion), and a true rigid translation now stores energy, while a rigid
         // rotation (u = 0) does not.

@@ -1,16 +1,16 @@
 //! Loads of the flexible-rim model that are not magnetic (rotating frame).
 //!
-//! - Centrifugal load Ω² Σ m Lᵀp₀ (B(14)/B.4, derived in the module root): assembled with the
+//! - Centrifugal load Ω² Σ m Lᵀp₀ ([PaperB, eqs. 14, B.4], derived in the module root): assembled with the
 //!   inertia in [`super::assembly`].
-//! - Unbalance (B(20)): m_u r Ω² along the unbalance direction, on the hub rows; constant on
+//! - Unbalance ([PaperB, eq. 20]): m_u r Ω² along the unbalance direction, on the hub rows; constant on
 //!   the rotating axes. Alternatively (`unbalance.on_pole`) the mass m_u is added to the pole
 //!   nearest `unbalance.angle` and then enters inertia, Coriolis and centrifugal load exactly.
 //! - The turbine torque T_hyd is an input of the speed equation ([`super::speed`]), not a load
 //!   of the constant-speed model.
 //! - Static eccentricity: the bearing centre is offset from the stator centre; the DOFs are
 //!   measured from the bearing centre, so the offset only changes the air gaps
-//!   ([`super::magnetic`]) — equivalent to the seed's bearing preload K_B (x_s, y_s) (B(19),
-//!   MODEL.md §6.6) applied to DOFs measured from the stator centre.
+//!   ([`super::magnetic`]) — equivalent to the bearing preload K_B (x_s, y_s) of [PaperB, eq. 19]
+//!   ([Lic, eq. 4.16]) applied to DOFs measured from the stator centre (`docs/models.md#reading-paperb-eccentricity`).
 
 use super::{dof, RimParams};
 use nalgebra::DVector;

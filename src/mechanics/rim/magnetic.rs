@@ -1,7 +1,7 @@
-//! Linear per-pole magnetic forces (B(21)-(28), App. C; MODEL.md §1.6), rotating frame.
+//! Linear per-pole magnetic forces ([PaperB, eqs. 21–28, App. C]; `docs/models.md#rim-magnetic`), rotating frame.
 //!
 //! The force acts on the pole face, a point at d_f = R_p − R outward from the rim centreline of
-//! the pole's node ([`super::pole::attached_point`]). Air gap of pole j (B(26), β_j ≈ φ_j, C.6):
+//! the pole's node ([`super::pole::attached_point`]). Air gap of pole j ([PaperB, eq. 26] with β_j ≈ φ_j, [PaperB, eq. C.6]):
 //!
 //! Δr_j = R_s(α_j) − R_p − Δr_rotor,j − (e_s + h)·ê_r,j − u_j,
 //!
@@ -11,16 +11,16 @@
 //! ([`super::shapes`], from the machine's `[shapes]`). Radial force (outward) F_r = e²(k_mδ Δr_j + F_pre) (k_mδ < 0);
 //! tangential force F_t = −e²(k_mt w_j + c_mt ẇ_j) on the pole-face tangential displacement
 //! w_j = v_j + d_f ψ_j (relative to the synchronously rotating field). Generalised forces by
-//! virtual work of the face point (C.2-C.4): u_j row F_r, v_j row F_t, ψ_j row d_f F_t, hub rows
-//! F_r ê_r,j + F_t ê_θ,j. Hence the stiffness at excitation 1 (K − K_m of B(29)):
+//! virtual work of the face point ([PaperB, eqs. C.2–C.4]): u_j row F_r, v_j row F_t, ψ_j row d_f F_t, hub rows
+//! F_r ê_r,j + F_t ê_θ,j. Hence the stiffness at excitation 1 (K − K_m of [PaperB, eq. 29]):
 //!
 //! K[u_j,u_j] = k_mδ, K[u_j,h] = K[h,u_j]ᵀ = k_mδ ê_r,jᵀ, K[h,h] = k_mδ ê_r ê_rᵀ;
 //! K[(v_j,ψ_j),(v_j,ψ_j)] = k_mt a aᵀ, K[h,(v_j,ψ_j)] = k_mt ê_θ,j aᵀ, a = (1, d_f)
 //! (the tangential part is not symmetric: the force depends on w_j only but also loads the hub).
 //! Electrical torque (generator convention, braking the rotor when positive):
 //! T_el = −R_p Σ F_t,j.
-//! The seed applies F_t at the rim node (δα_j, moment arm R); the face point is the physical
-//! point of action (moment arm R_p, T_el = Σ F_t R_p as MODEL.md §5): documented difference.
+//! Paper B applies F_t at the rim node (δα_j, moment arm R); the face point is the physical
+//! point of action (moment arm R_p): `docs/models.md#correction-paperb-twist-arm`.
 
 use super::pole::polar_basis;
 use super::{dof, RimParams};

@@ -1,8 +1,8 @@
 //! The Maxwell-stress law of the per-pole radial pull in the flexible rim (`magnetic.model = 1`;
-//! thesis ch. 4.2-4.3, (4.4)-(4.8); MODEL.md §1.6, §4).
+//! [Lic, ch. 4.2–4.3, eqs. 4.4–4.8]; `docs/models.md#magnetics-pole-pull`, `#rim-nonlinear`).
 //!
 //! # Law
-//! Pole j with the gap δ_j of [`super::magnetic`] (B(26), shapes and eccentricity included)
+//! Pole j with the gap δ_j of [`super::magnetic`] ([PaperB, eq. 26], shapes and eccentricity included)
 //! carries the normal stress σ = B²/(2μ₀) of the fundamental field B = B̂(δ_j) cos(p(α − Θ)),
 //! B̂ = e B₀ δ₀/δ_j (optionally limited by `magnetic.saturation`), integrated over its sector:
 //!
@@ -11,7 +11,7 @@
 //! along the pole axis (`AirGapField::pole_pull_uniform`; R_g = ½(R_p + R_s) the mean gap
 //! radius, L = `rim.height` the axial length of the poles, W_n = sin(π/n)n²/(n² − 1)). The
 //! pole face is taken parallel to the bore over its pitch — one gap per pole, as the linear law
-//! B(26); the variation of the gap across one pitch (O(e π/n) for an eccentricity e) is
+//! [PaperB, eq. 26]; the variation of the gap across one pitch (O(e π/n) for an eccentricity e) is
 //! neglected. For a rigidly displaced rotor, Σ_j F_j ê_j = n F₀ ε/(1 − ε²)^{3/2} up to O(ρⁿ)
 //! (the discrete sum of 1/(1 − ε cos)² over the poles), the thesis's nonlinear pull (tested
 //! against `airgap::mean_pull` and the rigid machine's distributed Maxwell integration).

@@ -6,14 +6,15 @@
 //! isotropic bearings every matrix is then constant ([PaperB] keeps the hub on fixed axes,
 //! which leaves its matrices periodic in time through the node angles).
 //! u = (ξ, η, φ_R, u₀, v₀, ψ₀, …, u_{N−1}, v_{N−1}, ψ_{N−1}):
-//! - (ξ, η): hub centre, measured from the stator centre, on the rotating axes (X, Y)
+//! - (ξ, η): hub centre, measured from the bearing centre (the static eccentricity
+//!   `stator.eccentricity_*` is the bearing centre's offset from the stator centre), on the rotating axes (X, Y)
 //!   (fixed-frame x + iy = (ξ + iη) e^{iΩt});
 //! - φ_R: hub twist relative to the rotating frame;
 //! - ring node i at angle θᵢ = 2πi/N on the rim centreline (N = n · `rim.elements_per_pole`;
 //!   pole j sits on node j·e): u radial, v tangential, ψ section rotation, all **measured from
 //!   the hub centre** in the node's polar basis (ê_r,i, ê_θ,i) — one frame for δr, which
-//!   resolves the mixed plate term of [PaperB, B(16)] (δr from the stator centre there, from the
-//!   shaft centre in B(8)). Internal nodes (e > 1) are kept as
+//!   resolves the mixed plate term of [PaperB, eq. 16] (δr from the stator centre there, from the
+//!   shaft centre in [PaperB, eq. 8]). Internal nodes (e > 1) are kept as
 //!   DOFs (no condensation), so the structure stays a ring of 3×3 blocks bordered by the hub.
 //!
 //! # Inertia: one formula for every body (derived, not lumped)
@@ -23,8 +24,8 @@
 //! m LᵀL ü + 2Ω m LᵀSL u̇ − Ω² m LᵀL u = Ω² m Lᵀp₀ + Q,
 //!
 //! i.e. mass M_t = m LᵀL, Coriolis C_cor = 2Ω m LᵀSL (skew), centrifugal softening −Ω²M_t and
-//! centrifugal load Ω² m Lᵀp₀ — the same matrices as [PaperB, B(10)-(14), A.5] (with A.5's sign
-//! of the δα term of the x row; B.2 prints the opposite), now constant. A body rotating with angle Ωt + ψ adds
+//! centrifugal load Ω² m Lᵀp₀ — the same matrices as [PaperB, eqs. 10–14, A.5] (with A.5's sign
+//! of the δα term of the x row; [PaperB, eq. B.2] prints the opposite), now constant. A body rotating with angle Ωt + ψ adds
 //! J ψ̈ only (½J(Ω + ψ̇)²). Bodies:
 //! - hub: p = (ξ, η), mass m_R; twist inertia J_R on φ_R;
 //! - rim: p = (ξ, η) + (R + u(φ)) ê_r + v(φ) ê_θ with the element shape functions
@@ -134,7 +135,7 @@ pub mod spec {
     pub const RIM_PAPER_K_EXTRA: ParamSpec = ParamSpec::boolean(
         "rim.paper_k_extra",
         false,
-        "Paper-compatibility: add Paper B's K_extra (B(7)) to every rim element (double-counts u/R; off by default).",
+        "Paper-compatibility: add Paper B's K_extra ([PaperB, eq. 7]) to every rim element (double-counts u/R; off by default).",
     );
     pub const RIM_STRUCT_DAMPING: ParamSpec = ParamSpec::real(
         "rim.structural_damping",
@@ -460,7 +461,7 @@ impl RimParams {
         ParamValues::defaults(spec::ALL)
     }
 
-    /// Mechanical speed Ω = 4π f / n (B(32)).
+    /// Mechanical speed Ω = 4π f / n ([PaperB, eq. 32]).
     pub fn speed(&self, f_grid: f64) -> f64 {
         4.0 * std::f64::consts::PI * f_grid / self.pole_count as f64
     }

@@ -1,4 +1,4 @@
-//! Rim-to-spider connection plates (B(16)-(17), MODEL.md §1.4), re-derived in one frame.
+//! Rim-to-spider connection plates ([PaperB, eqs. 16–17]; `docs/models.md#rim-plates`), re-derived in one frame.
 //!
 //! Plate k joins ring node k to the hub spider at the same radius R. With δr measured from the
 //! hub centre (see the module root), the relative displacements are the node's radial
@@ -6,7 +6,7 @@
 //!
 //! U_k = ½ k_δ u_k² + ½ k_t (v_k − R φ_R)².
 //!
-//! The seed's −x cos φ_k − y sin φ_k terms belong to a δr measured from the stator centre; here
+//! The −x cos φ_k − y sin φ_k terms of [PaperB, eq. 16] belong to a δr measured from the stator centre; here
 //! they do not appear, and a rigid translation or rotation of hub and rim stores no energy
 //! (tested in `assembly`).
 

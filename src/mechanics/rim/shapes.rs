@@ -2,7 +2,7 @@
 //! [`ShapeSet`] (`[shapes]` of the machine file, `docs/machine-files.md`; the same data the
 //! rigid 4-DOF machine uses).
 //!
-//! The gap of pole j, at stator angle α_j = θ_j + Θ, is reduced by (S(2.26))
+//! The gap of pole j, at stator angle α_j = θ_j + Θ, is reduced by ([G2, eq. 2.26])
 //!
 //! Δgap_j = Δr_j − Δs(α_j),
 //!
