@@ -93,3 +93,51 @@ pub const PARSER_MESSAGE_CHARS: usize = 240;
 /// (`electrical::steady`): the bracket (< 2π wide) is halved until adjacent doubles or this
 /// many steps (2⁻¹⁰⁰ of the bracket is far below one ulp).
 pub const ELECTRICAL_START_BISECTION_STEPS: usize = 100;
+
+// ---- analyses of the linearised equations (`crate::analysis`) ----
+
+/// Largest state-space dimension (2·DOFs + first-order states) of a dense eigenanalysis, a
+/// harmonic solve or a Campbell point.
+///
+/// Why 2000: the dense nonsymmetric eigendecomposition costs ≈ 25 n³ flops, ≈ 2·10¹¹ at
+/// n = 2000 — about 10 s on one core of the reference machine (2 cores, 2.2 GHz), and 64 MB for
+/// the matrix and its eigenvectors. The largest preset (the 52-pole rim, 159 DOFs) needs 318;
+/// a 200-pole rim at the automatic mesh (one element per pole, 603 DOFs) 1206.
+pub const EIGEN_MAX_DIMENSION: usize = 2000;
+
+/// Newton iterations of the static operating point of an analysis
+/// (`analysis::operating`): the rotor-angle mean of the residual set to zero.
+///
+/// Why 40: the iteration starts from the state `initialize` found (the same equilibrium for
+/// linear laws: one iteration) and uses the exact (finite-difference) tangent, so it converges
+/// quadratically; the tilting-pad and Maxwell laws of the presets converge in 3–6 iterations.
+/// Each iteration may halve its step up to [`LINE_SEARCH_HALVINGS`] times to stay inside the
+/// bearing map and the air gap. A point not found within the bound is refused with the last
+/// correction.
+pub const OPERATING_POINT_MAX_ITERATIONS: usize = 40;
+
+/// Step halvings of one Newton iteration of the analyses' static point and periodic orbit.
+///
+/// Why 30: 2⁻³⁰ ≈ 1e-9 of the Newton step; a step that small and still inadmissible means the
+/// start itself is at the edge of the model's validity.
+pub const LINE_SEARCH_HALVINGS: usize = 30;
+
+/// Iterations of the harmonic balance of the periodic orbit (`analysis::periodic`): Newton
+/// on the harmonics with the rotor-angle mean of the tangent (each harmonic's dynamic
+/// stiffness), i.e. a linearly converging iteration for the nonlinear laws.
+///
+/// Why 60: exact in one iteration for linear laws; the contraction ratio is the size of the
+/// tangent's variation over the orbit against the dynamic stiffness, ≈ 0.1–0.4 on the
+/// tilting-pad presets (the Paper A rig at ε ≈ 0.3: 14 iterations to 1e-10); 60 iterations
+/// reach 1e-10 from a ratio of 0.68.
+pub const HARMONIC_BALANCE_MAX_ITERATIONS: usize = 60;
+
+/// Most harmonics of the rotation a periodic orbit is expanded in.
+pub const HARMONIC_BALANCE_MAX_ORDER: usize = 256;
+
+/// Most speeds of one Campbell sweep (`hydrogenerator campbell --speed-rpm FROM:TO:N`).
+///
+/// Why 2001: a sweep is one linearisation and one eigenanalysis per speed (≈ 0.05 s for the
+/// 52-pole rim), so 2001 speeds stay within ≈ 2 min; finer sweeps are not needed for the
+/// crossings, which are interpolated between neighbouring speeds.
+pub const CAMPBELL_MAX_SPEEDS: usize = 2001;

@@ -15,6 +15,7 @@
 //! save/load through [`Integration::save`]).
 
 pub mod arrays;
+pub mod equations;
 pub mod outputs;
 pub mod rig;
 pub mod rigid;
@@ -213,6 +214,9 @@ pub trait MachineSim: Send {
         let _ = which;
         out.clear();
     }
+    /// The equations the stepper integrates and the state, for the analyses of the
+    /// linearised equations ([`equations`], `crate::analysis::linear`).
+    fn equations(&mut self) -> &mut dyn equations::Equations;
 }
 
 /// Parameters that apply to every machine (solver settings).

@@ -234,4 +234,85 @@ impl MachineSim for RigSim {
     fn clone_box(&self) -> Box<dyn MachineSim> {
         Box::new(self.clone())
     }
+
+    fn equations(&mut self) -> &mut dyn super::equations::Equations {
+        self
+    }
+}
+
+impl super::equations::Equations for RigSim {
+    fn state_now(&self) -> &State {
+        &self.int.state
+    }
+
+    fn replace_state(&mut self, s: State) -> Result<(), SimError> {
+        super::equations::replace_integrated(self, s)
+    }
+
+    fn inputs_now(&self) -> Inputs {
+        Inputs::default()
+    }
+
+    /// Rotor (x, y, θx, θy) and the housings of bearings a and b, all nonlinear on the scale
+    /// of the smaller bearing clearance (rotations: over half the bearing span).
+    fn unknowns(&self) -> super::equations::Unknowns {
+        use super::equations::Unknown;
+        let omega = self.p.speed.max(1.0);
+        let cb = self
+            .forces
+            .bearings
+            .iter()
+            .map(|b| {
+                let eps = b.law.evaluate([1e-9, 0.0], [0.0, 0.0], omega).eps;
+                if eps.is_finite() && eps > 0.0 {
+                    1e-9 / eps
+                } else {
+                    1e-3
+                }
+            })
+            .fold(f64::INFINITY, f64::min);
+        let arm = 0.5 * self.p.span;
+        let names = [
+            ("shaft.x", "m", cb),
+            ("shaft.y", "m", cb),
+            ("shaft.theta_x", "rad", cb / arm),
+            ("shaft.theta_y", "rad", cb / arm),
+            ("housing_upper.x", "m", cb),
+            ("housing_upper.y", "m", cb),
+            ("housing_lower.x", "m", cb),
+            ("housing_lower.y", "m", cb),
+        ];
+        super::equations::Unknowns {
+            dofs: names
+                .iter()
+                .map(|(n, u, s)| Unknown {
+                    name: n.to_string(),
+                    unit: u,
+                    scale: *s,
+                })
+                .collect(),
+            states: Vec::new(),
+        }
+    }
+
+    fn layout(&self) -> super::equations::Layout<'_> {
+        super::equations::Layout::Rig { p: &self.p }
+    }
+
+    fn speed_source(&self) -> super::equations::SpeedSource {
+        super::equations::SpeedSource::Imposed
+    }
+
+    /// The drive's speed: gyroscopic matrix, unbalance and film at Ω (the bearing maps scale
+    /// with it).
+    fn impose_speed(&mut self, omega: f64) -> Result<(), SimError> {
+        if !(omega.is_finite() && omega >= 0.0) {
+            return Err(SimError::Input(format!("speed {omega} rad/s must be finite and >= 0")));
+        }
+        self.p.speed = omega;
+        self.c = self.p.gyroscopic() * omega;
+        self.forces.omega = omega;
+        self.int.stepper.invalidate();
+        Ok(())
+    }
 }

@@ -512,6 +512,78 @@ impl MachineSim for RigidSim {
     fn clone_box(&self) -> Box<dyn MachineSim> {
         Box::new(self.clone())
     }
+
+    fn equations(&mut self) -> &mut dyn super::equations::Equations {
+        self
+    }
+}
+
+impl super::equations::Equations for RigidSim {
+    fn state_now(&self) -> &State {
+        &self.int.state
+    }
+
+    fn replace_state(&mut self, s: State) -> Result<(), SimError> {
+        super::equations::replace_integrated(self, s)
+    }
+
+    fn inputs_now(&self) -> Inputs {
+        self.inputs
+    }
+
+    fn unknowns(&self) -> super::equations::Unknowns {
+        rigid_unknowns(&self.p, false, SLOT, self.p.air_gap())
+    }
+
+    fn layout(&self) -> super::equations::Layout<'_> {
+        super::equations::Layout::Rigid {
+            p: &self.p,
+            journals: false,
+            slot: Some(SLOT),
+        }
+    }
+
+    fn speed_source(&self) -> super::equations::SpeedSource {
+        super::equations::SpeedSource::Grid {
+            poles: self.p.pole_count,
+        }
+    }
+}
+
+/// The unknowns of the rigid machine: rotor (x, y, θx, θy), with `journals` the journal
+/// centres at bearings a and b (nonlinear on the scale `clearance`), and the rotor lead ψ
+/// in `slot` (nonlinear over one pole pitch, the sinusoidal torque law's period).
+pub fn rigid_unknowns(
+    p: &Rigid4DofParams,
+    journals: bool,
+    slot: usize,
+    clearance: f64,
+) -> super::equations::Unknowns {
+    use super::equations::Unknown;
+    let gap = p.air_gap();
+    let arm = (0.5 * p.pole_height + p.pole_offset.abs()).max(1e-3);
+    let u = |name: &str, unit: &'static str, scale: f64| Unknown {
+        name: name.into(),
+        unit,
+        scale,
+    };
+    let mut dofs = vec![
+        u("shaft.x", "m", gap),
+        u("shaft.y", "m", gap),
+        u("shaft.theta_x", "rad", gap / arm),
+        u("shaft.theta_y", "rad", gap / arm),
+    ];
+    if journals {
+        for n in ["journal_upper.x", "journal_upper.y", "journal_lower.x", "journal_lower.y"] {
+            dofs.push(u(n, "m", clearance));
+        }
+    }
+    debug_assert_eq!(dofs.len(), slot);
+    dofs.push(u("rotor.lead", "rad", 2.0 / p.pole_count as f64));
+    super::equations::Unknowns {
+        dofs,
+        states: Vec::new(),
+    }
 }
 
 /// Inputs must be finite; the grid frequency non-negative.

@@ -1,26 +1,52 @@
-//! The rigid 4-DOF machine with tilting-pad guide bearings (`bearing.model = 1`): journal
-//! DOFs at bearings a and b (`mechanics::rigid4dof_journals`), Paper A's force law on each
-//! journal (`bearing::force`) in the one stepper ([`crate::solver::stepper`]) with its exact
-//! tangent in the dense 8 × 8 Newton tangent (fresh at every sub-step), sub-steps no longer
-//! than `solver.max_step` and 1/480 of a revolution. The magnetic loads beyond −e²K_m q
-//! (shapes, the Maxwell law) are in the same Newton residual at the intermediate point (the
-//! Maxwell remainder is not in the tangent; its stiffness is small against the bearings' and
-//! the iteration contracts fast). A sub-step whose journal left a bearing's coefficient map or
-//! that closed the air gap is discarded.
-//! Speed ω = 4π f_grid / n as the linear machine; the bearing maps are computed at the
-//! speed of the initial f_grid and scaled with ω (exact for the isoviscous film).
-//! Start: at rest, then (with `init.steady_state`) 40 revolutions before t0.
+//! The rigid 4-DOF machine with tilting-pad guide bearings (`bearing.model = 1`), with the
+//! rotor speed and angle as states like every other machine of the product.
 //!
-//! The speed is imposed here (not a state, unlike the linear-bearing machine of
-//! [`super::rigid`]): the inputs T_hyd and breaker are not used, T_el and P_el stay 0.
+//! # Equations
+//! DOFs q = (x, y, θx, θy, x_a, y_a, x_b, y_b, ψ): the rotor, the journal centres at bearings
+//! a and b (`mechanics::rigid4dof_journals`), and in the rotor slot [`SLOT`] = 8 the lead
+//! ψ = Θ − Θ_s of the hub over the stator field (rate: the slip Ω − ω_s, acceleration Ω̇), as
+//! the linear-bearing machine of [`super::rigid`], whose derivation (Lagrange's equations of
+//! the rotor with its unbalance point mass m_u at radius r) applies unchanged:
+//!
+//! M q̈ + Ω G q̇ + (K_shaft − e²K_m) q = m_u r (Ω² ê_u − Ω̇ S ê_u) + Σ Bᵀ F(B q, B q̇, Ω) + F_mag(q, Θ),
+//! (J_p + m_u r²) Ω̇ + m_u r (S ê_u)·(ẍ, ÿ) = T_hyd − T_el(ψ, Ω − ω_s),
+//!
+//! ê_u = (cos(Θ + φ_u), sin(Θ + φ_u)), M the rotor mass with the journal masses, G the
+//! gyroscopic matrix per unit speed, F Paper A's film force on each journal (`bearing::force`)
+//! at the **instantaneous** speed Ω (its stiffness scales with Ω, exact for the isoviscous
+//! film; the maps are computed at the speed of the initial f_grid), T_el the synchronous
+//! torque law of [`Rigid4DofParams::sync_torque`] (zero with the breaker open). A rigid
+//! rotor with the breaker open and no unbalance accelerates at exactly Ω̇ = T_hyd/J. The
+//! energy E = ½q̇ᵀMq̇ + ½qᵀ(K_shaft − e²K_m)q + ½(J_p + m_u r²)Ω² + m_u rΩ (ẋ, ẏ)·S ê_u obeys
+//! dE/dt = (T_hyd − T_el)Ω + Σ F·ė (the film's power, conservative only for a potential law).
+//!
+//! # Integration
+//! The one stepper ([`crate::solver::stepper`]) on the residual of these nine equations at the
+//! intermediate point, with the dense 9 × 9 tangent (fresh at every sub-step): mass with the
+//! unbalance coupling, C with ΩG, the damper, the films' ∂F/∂ė and the speed columns
+//! (∂(ΩG q̇)/∂Ω, the unbalance's 2ΩΩ̇ terms, the film's ∂F/∂Ω by a central difference of the
+//! law), K with the shaft, −e²K_m, the films' ∂F/∂e and the torque law's slope. The magnetic
+//! loads beyond −e²K_m q (shapes, the Maxwell law) are in the residual at q and Θ of the
+//! intermediate point (their remainder is not in the tangent; the iteration contracts fast).
+//! Sub-steps no longer than `solver.max_step` and 1/480 of a revolution at the larger of the
+//! field speed and the rotor speed. A sub-step whose journal left a bearing's coefficient map
+//! or that closed the air gap is discarded.
+//!
+//! # Start
+//! Refused first, with the reason, when the bearings cannot support the machine
+//! ([`RigidTiltingPadSim::check_support`]). Breaker closed on a synchronising torque: ψ at
+//! T_el(ψ) = T_hyd, speed ω_s; otherwise the speed `init.speed` (breaker open) or ω_s. With
+//! `init.steady_state` and a steady operating point (synchronous, or T_hyd = 0 at a nonzero
+//! speed) 40 revolutions run before t0 to reach the periodic orbit (the film damps the start
+//! transient by many orders in that time).
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
 use crate::bearing::force::JournalForce;
 use crate::bytes::{Reader, Writer};
+use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::Rigid4DofParams;
-use crate::mechanics::rigid4dof_journals::NDOF;
 use crate::solver::genalpha::{Kinematics, StateForce};
 use crate::solver::stepper::{Coefficients, Point};
 use nalgebra::{DMatrix, DVector, Dyn, Vector4, LU};
@@ -29,20 +55,32 @@ use std::sync::Arc;
 /// Sub-steps per revolution at least.
 const STEPS_PER_REVOLUTION: f64 = 480.0;
 
+/// The rotor slot: lead ψ, slip Ω − ω_s, Ω̇ (after the rotor and the two journals).
+pub const SLOT: usize = crate::mechanics::rigid4dof_journals::NDOF;
+
+/// Number of second-order DOFs: rotor (4), journals (4), rotor lead.
+pub const NDOF: usize = SLOT + 1;
+
 #[derive(Clone)]
 pub struct RigidTiltingPadSim {
     pub p: Rigid4DofParams,
     settings: SolverSettings,
-    journal_mass: f64,
-    /// Time, rotor angle Θ = ω t, the 8 DOFs (rotor, then the journals).
+    /// Time, rotor angle Θ, the 9 DOFs (rotor, journals, lead ψ).
     int: Integration,
     inputs: Inputs,
     pub forces: JournalForces,
     /// Magnetic loads beyond −e²K_m q (shapes, Maxwell law), [`RigidMagnetics::residual_force`].
     mag: RigidMagnetics,
-    /// M, C, K at the current inputs, and the factorised tangent of the stepper.
-    mats: (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
+    /// The 8-DOF mass (rotor and journals), gyroscopic matrix per unit speed and stiffness
+    /// (shaft, −e²K_m at the current excitation).
+    mass: DMatrix<f64>,
+    gyro: DMatrix<f64>,
+    stiff: DMatrix<f64>,
     lu: Option<LU<f64, Dyn, Dyn>>,
+}
+
+fn v4(q: &DVector<f64>) -> Vector4<f64> {
+    Vector4::new(q[0], q[1], q[2], q[3])
 }
 
 impl RigidTiltingPadSim {
@@ -53,21 +91,24 @@ impl RigidTiltingPadSim {
         upper: Arc<dyn JournalForce>,
         lower: Arc<dyn JournalForce>,
     ) -> Self {
+        // the journal maps of the 8 lateral DOFs, widened to the 9 DOFs (ψ last)
+        let widen = |b: DMatrix<f64>| DMatrix::from_fn(2, NDOF, |i, j| if j < SLOT { b[(i, j)] } else { 0.0 });
         let [ba, bb] = p.journal_maps();
         let mut sim = RigidTiltingPadSim {
             forces: JournalForces::new(
                 vec![
-                    AttachedBearing { law: upper, b: ba },
-                    AttachedBearing { law: lower, b: bb },
+                    AttachedBearing { law: upper, b: widen(ba) },
+                    AttachedBearing { law: lower, b: widen(bb) },
                 ],
                 0.0,
             ),
             int: Integration::new(&settings, Default::default(), State::zeros(NDOF, 0)),
             settings,
-            journal_mass,
             inputs: Inputs::default(),
             mag: RigidMagnetics::linear_of(&p),
-            mats: (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0), DMatrix::zeros(0, 0)),
+            mass: p.journal_mass_matrix(journal_mass),
+            gyro: p.journal_gyroscopic(),
+            stiff: DMatrix::zeros(SLOT, SLOT),
             lu: None,
             p,
         };
@@ -75,32 +116,20 @@ impl RigidTiltingPadSim {
         sim
     }
 
-    /// Magnetic load beyond −e²K_m q on the rotor DOFs at (q, Θ) (shapes, Maxwell law).
-    fn magnetic_residual(&self, q: &DVector<f64>, theta: f64) -> Result<DVector<f64>, String> {
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
-        let f = self
-            .mag
-            .residual_force(&q4, theta, self.inputs.excitation)
-            .map_err(|e| format!("rotor-stator contact: {e}"))?;
-        Ok(DVector::from_fn(NDOF, |i, _| if i < 4 { f[i] } else { 0.0 }))
-    }
-
-    /// Take the inputs: the matrices at their speed and excitation.
+    /// Take the inputs: the stiffness at their excitation.
     fn set_inputs(&mut self, inputs: &Inputs) {
         self.inputs = *inputs;
-        let omega = self.p.speed(inputs.f_grid);
-        self.forces.omega = omega;
-        self.mats = (
-            self.p.journal_mass_matrix(self.journal_mass),
-            self.p.journal_gyroscopic() * omega,
-            self.p.journal_stiffness(inputs.excitation),
-        );
+        self.stiff = self.p.journal_stiffness(inputs.excitation);
     }
 
     /// Use these magnetic loads (model, shapes) instead of the linear law without shapes.
     pub fn with_magnetics(mut self, mag: RigidMagnetics) -> Self {
         self.mag = mag;
         self
+    }
+
+    pub fn magnetics(&self) -> &RigidMagnetics {
+        &self.mag
     }
 
     pub fn from_values(
@@ -113,6 +142,50 @@ impl RigidTiltingPadSim {
         let omega_ref = p.speed(Inputs::default().f_grid);
         let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref)?;
         Ok(Self::new(p, settings, jm, fu, fl))
+    }
+
+    /// Field speed ω_s = 4π f_grid / n of the inputs [rad/s].
+    fn field_speed(&self) -> f64 {
+        self.p.speed(self.inputs.f_grid)
+    }
+
+    /// Rotor speed Ω [rad/s].
+    pub fn omega(&self) -> f64 {
+        self.field_speed() + self.int.state.x.v[SLOT]
+    }
+
+    /// Hub angle Θ [rad].
+    pub fn angle(&self) -> f64 {
+        self.int.state.theta
+    }
+
+    fn law(&self) -> SyncTorque {
+        self.p.sync_torque(self.inputs.excitation)
+    }
+
+    /// Electrical torque at (ψ, slip) (0 with the breaker open).
+    pub fn electrical_torque(&self, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+        if !self.inputs.breaker {
+            return 0.0;
+        }
+        let law = self.law();
+        law.torque(wrap_lead(q[SLOT], law.pole_pairs), v[SLOT])
+    }
+
+    /// Kinetic energy (rotor, journals, spin, unbalance coupling) and potential energy of the
+    /// shaft and the linear magnetic law [J] (the film's energy is not included: its law need
+    /// not have a potential).
+    pub fn energy(&self) -> (f64, f64) {
+        let s = &self.int.state.x;
+        let lat = s.v.rows(0, SLOT).into_owned();
+        let ql = s.q.rows(0, SLOT).into_owned();
+        let omega = self.omega();
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let phi = self.angle() + self.p.unbalance_angle;
+        let kinetic = 0.5 * lat.dot(&(&self.mass * &lat))
+            + 0.5 * self.p.polar_inertia() * omega * omega
+            + mr * omega * (-lat[0] * phi.sin() + lat[1] * phi.cos());
+        (kinetic, 0.5 * ql.dot(&(&self.stiff * &ql)))
     }
 
     /// Refuse, at initialisation and with the reason, a bearing geometry that cannot support
@@ -186,9 +259,15 @@ impl RigidTiltingPadSim {
         &self.int.state.x
     }
 
-    fn unbalance(&self, theta: f64, omega: f64) -> DVector<f64> {
-        let f = self.p.unbalance_force(theta, omega);
-        DVector::from_fn(NDOF, |i, _| if i < 4 { f[i] } else { 0.0 })
+    /// Replace the state (9 components, as [`RigidTiltingPadSim::state`]) at the current time
+    /// and inputs; the acceleration is made consistent.
+    pub fn set_state(&mut self, q: DVector<f64>, v: DVector<f64>) -> Result<(), SimError> {
+        if q.len() != NDOF || v.len() != NDOF {
+            return Err(SimError::State(crate::bytes::BytesError::Length));
+        }
+        self.int.state.x.q = q;
+        self.int.state.x.v = v;
+        self.set_acceleration()
     }
 
     fn set_acceleration(&mut self) -> Result<(), SimError> {
@@ -196,29 +275,101 @@ impl RigidTiltingPadSim {
         self.make_consistent()
             .map_err(|reason| SimError::Discard { time: t, reason })
     }
+
+    /// Magnetic load beyond −e²K_m q on the rotor DOFs at (q, Θ) (shapes, Maxwell law).
+    fn magnetic_residual(&self, q: &DVector<f64>, theta: f64) -> Result<Vector4<f64>, String> {
+        self.mag
+            .residual_force(&v4(q), theta, self.inputs.excitation)
+            .map_err(|e| format!("rotor-stator contact: {e}"))
+    }
+
+    /// ∂F/∂Ω of the films at (q, v) and speed Ω (central difference of the laws), on the DOFs.
+    fn film_speed_derivative(&self, q: &DVector<f64>, v: &DVector<f64>, omega: f64) -> DVector<f64> {
+        let dw = 1e-6 * omega.abs().max(1.0);
+        let mut out = DVector::zeros(NDOF);
+        for b in &self.forces.bearings {
+            let e = &b.b * q;
+            let ed = &b.b * v;
+            let fp = b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega + dw).force;
+            let fm = b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega - dw).force;
+            let d = nalgebra::Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
+            out += b.b.transpose() * d;
+        }
+        out
+    }
 }
 
 impl Dynamics for RigidTiltingPadSim {
-    fn reference_speed(&self) -> f64 {
-        self.p.speed(self.inputs.f_grid)
+    fn rotor_slot(&self) -> Option<usize> {
+        Some(SLOT)
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v) − (Q_mag − e²K_m q).
+    fn reference_speed(&self) -> f64 {
+        self.field_speed()
+    }
+
+    /// The nine equations of the module doc at the point.
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        let mut f = self.unbalance(at.theta, self.forces.omega);
+        let omega = self.field_speed() + at.v[SLOT];
+        let (q, v, a) = (
+            at.q.rows(0, SLOT).into_owned(),
+            at.v.rows(0, SLOT).into_owned(),
+            at.a.rows(0, SLOT).into_owned(),
+        );
+        let mut f = DVector::zeros(NDOF);
+        self.forces.omega = omega;
         self.forces.force(at.t, &at.q, &at.v, &mut f);
-        f += self.magnetic_residual(&at.q, at.theta)?;
-        let (m, c, k) = &self.mats;
-        Ok(m * &at.a + c * &at.v + k * &at.q - f)
+        let fm = self.magnetic_residual(&at.q, at.theta)?;
+        let lat = &self.mass * &a + &self.gyro * &v * omega + &self.stiff * &q;
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        let mut r = DVector::zeros(NDOF);
+        for i in 0..SLOT {
+            r[i] = lat[i] - f[i] - if i < 4 { fm[i] } else { 0.0 };
+        }
+        r[0] -= mr * (omega * omega * cs + at.a[SLOT] * sn);
+        r[1] -= mr * (omega * omega * sn - at.a[SLOT] * cs);
+        r[SLOT] = self.p.polar_inertia() * at.a[SLOT] + mr * (-sn * at.a[0] + cs * at.a[1]) - self.inputs.t_hyd
+            + self.electrical_torque(&at.q, &at.v);
+        Ok(r)
     }
 
     fn factorise(&mut self, at: &Point, co: &Coefficients) -> Result<(), String> {
-        let (m, c, k) = &self.mats;
-        let mut j = m * co.a + c * co.v + k * co.q;
-        if let Some((dq, dv)) = self.forces.tangent(at.t, &at.q, &at.v) {
-            j -= dq * co.q + dv * co.v;
+        let omega = self.field_speed() + at.v[SLOT];
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        let mut m = DMatrix::zeros(NDOF, NDOF);
+        let mut c = DMatrix::zeros(NDOF, NDOF);
+        let mut k = DMatrix::zeros(NDOF, NDOF);
+        m.view_mut((0, 0), (SLOT, SLOT)).copy_from(&self.mass);
+        c.view_mut((0, 0), (SLOT, SLOT)).copy_from(&(&self.gyro * omega));
+        k.view_mut((0, 0), (SLOT, SLOT)).copy_from(&self.stiff);
+        m[(SLOT, SLOT)] = self.p.polar_inertia();
+        m[(0, SLOT)] = -mr * sn;
+        m[(SLOT, 0)] = -mr * sn;
+        m[(1, SLOT)] = mr * cs;
+        m[(SLOT, 1)] = mr * cs;
+        let gv = &self.gyro * at.v.rows(0, SLOT);
+        for i in 0..SLOT {
+            c[(i, SLOT)] = gv[i];
         }
-        self.lu = Some(j.lu());
+        c[(0, SLOT)] -= 2.0 * mr * omega * cs;
+        c[(1, SLOT)] -= 2.0 * mr * omega * sn;
+        if self.inputs.breaker {
+            let law = self.law();
+            c[(SLOT, SLOT)] = law.damping;
+            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(at.q[SLOT], law.pole_pairs));
+        }
+        self.forces.omega = omega;
+        if let Some((dq, dv)) = self.forces.tangent(at.t, &at.q, &at.v) {
+            k -= dq;
+            c -= dv;
+        }
+        let dfo = self.film_speed_derivative(&at.q, &at.v, omega);
+        for i in 0..SLOT {
+            c[(i, SLOT)] -= dfo[i];
+        }
+        self.lu = Some((m * co.a + c * co.v + k * co.q).lu());
         Ok(())
     }
 
@@ -239,7 +390,7 @@ impl Dynamics for RigidTiltingPadSim {
                 "journal eccentricity ratio {eps:.4} beyond the bearing coefficient map ({lim:.4})"
             ));
         }
-        let q4 = Vector4::new(s.x.q[0], s.x.q[1], s.x.q[2], s.x.q[3]);
+        let q4 = v4(&s.x.q);
         if self.mag.may_touch(&q4) {
             let (gap, at) = self.mag.min_gap(&q4, s.theta);
             if gap <= 0.0 {
@@ -258,9 +409,10 @@ impl Integrated for RigidTiltingPadSim {
         &mut self.int
     }
 
-    /// `solver.max_step`, and 480 sub-steps per revolution.
+    /// `solver.max_step`, and 480 sub-steps per revolution at the larger of the field and the
+    /// rotor speed.
     fn max_substep(&self) -> f64 {
-        let omega = self.p.speed(self.inputs.f_grid);
+        let omega = self.field_speed().max(self.omega().abs());
         let rev = if omega > 0.0 {
             2.0 * std::f64::consts::PI / omega / STEPS_PER_REVOLUTION
         } else {
@@ -279,12 +431,37 @@ impl MachineSim for RigidTiltingPadSim {
         super::rigid::check_inputs(inputs)?;
         self.set_inputs(inputs);
         self.int.state = State::zeros(NDOF, 0);
-        let omega = self.p.speed(inputs.f_grid);
-        self.check_support(omega, inputs.excitation)?;
-        self.set_acceleration()?;
+        self.int.stepper.invalidate();
+        let omega_s = self.field_speed();
+        let law = self.law();
+        let synchronous = inputs.breaker && law.k_s != 0.0;
+        let omega0 = if inputs.breaker {
+            omega_s
+        } else {
+            self.settings.init_speed
+        };
+        self.int.state.x.v[SLOT] = omega0 - omega_s;
+        self.check_support(omega0, inputs.excitation)?;
         let mut notices = Vec::new();
-        if self.settings.steady_start && omega > 0.0 {
-            let t_pre = super::rig::PREROLL_REVOLUTIONS * 2.0 * std::f64::consts::PI / omega;
+        let mut steady = inputs.t_hyd == 0.0;
+        if synchronous {
+            match law.lead_for_torque(inputs.t_hyd) {
+                Ok(psi) => {
+                    self.int.state.x.q[SLOT] = psi;
+                    steady = true;
+                }
+                Err(e) => {
+                    steady = false;
+                    notices.push(Notice {
+                        warning: true,
+                        text: format!("no synchronous operating point ({e}); starting at rest"),
+                    })
+                }
+            }
+        }
+        self.set_acceleration()?;
+        if self.settings.steady_start && steady && omega0 > 0.0 {
+            let t_pre = super::rig::PREROLL_REVOLUTIONS * 2.0 * std::f64::consts::PI / omega0;
             self.check_step(t_pre).map_err(|e| {
                 SimError::Input(format!(
                     "the start's pre-roll of {} revolutions: {e}",
@@ -299,6 +476,14 @@ impl MachineSim for RigidTiltingPadSim {
                     super::rig::PREROLL_REVOLUTIONS
                 ),
             });
+        } else if self.settings.steady_start && !steady {
+            notices.push(Notice {
+                warning: true,
+                text: format!(
+                    "T_hyd = {:.4e} N m has no steady operating point without synchronising torque (breaker open, excitation or magnetic.k_tangential zero): starting at rest, accelerating",
+                    inputs.t_hyd
+                ),
+            });
         }
         self.int.state.t = t0;
         let o = self.outputs();
@@ -309,12 +494,17 @@ impl MachineSim for RigidTiltingPadSim {
     fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
         super::rigid::check_inputs(inputs)?;
         let old = self.inputs;
+        if inputs.f_grid != old.f_grid {
+            // Ω is continuous: the slip takes the change of the field speed
+            self.int.state.x.v[SLOT] += self.p.speed(old.f_grid) - self.p.speed(inputs.f_grid);
+        }
         self.set_inputs(inputs);
         if let Err(e) = self.check_step(h) {
+            self.int.state.x.v[SLOT] += self.p.speed(inputs.f_grid) - self.p.speed(old.f_grid);
             self.set_inputs(&old);
             return Err(e);
         }
-        if *inputs != old {
+        if inputs.excitation != old.excitation || inputs.breaker != old.breaker || inputs.t_hyd != old.t_hyd {
             self.set_acceleration()?;
         }
         self.advance(h)
@@ -325,22 +515,29 @@ impl MachineSim for RigidTiltingPadSim {
     }
 
     fn array_output(&self, which: super::ArrayId, out: &mut Vec<f64>) {
-        let q = &self.int.state.x.q;
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
+        let q4 = v4(&self.int.state.x.q);
         super::arrays::rigid_array(which, &self.mag, &q4, self.int.state.theta, self.inputs.excitation, out);
     }
 
     fn outputs(&self) -> Outputs {
-        let q = &self.int.state.x.q;
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
+        let s = &self.int.state.x;
+        let q = &s.q;
+        let q4 = v4(q);
         let e2 = self.inputs.excitation * self.inputs.excitation;
         let fm = self
             .mag
             .force(&q4, self.int.state.theta, self.inputs.excitation)
             .unwrap_or_else(|_| self.p.magnetic_stiffness() * q4 * e2);
         let (gap_min, dir) = self.mag.min_gap(&q4, self.int.state.theta);
-        let sa = self.forces.state(0, &self.int.state.x.q, &self.int.state.x.v);
-        let sb = self.forces.state(1, &self.int.state.x.q, &self.int.state.x.v);
+        let omega = self.omega();
+        let film = |i: usize| {
+            let b = &self.forces.bearings[i];
+            let (e, ed) = (&b.b * &s.q, &b.b * &s.v);
+            b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let (sa, sb) = (film(0), film(1));
+        let t_el = self.electrical_torque(&s.q, &s.v);
+        let pp = self.p.pole_count as f64 / 2.0;
         // film forces act on the journals; through the massless shaft they are the bearing
         // reactions on the rotor (journal inertia aside)
         Outputs {
@@ -348,14 +545,17 @@ impl MachineSim for RigidTiltingPadSim {
             shaft_y: q[1],
             shaft_theta_x: q[2],
             shaft_theta_y: q[3],
-            speed: self.p.speed(self.inputs.f_grid),
+            speed: omega,
             angle: self.int.state.theta,
+            load_angle: pp * wrap_lead(q[SLOT], pp),
             bearing_fx: sa.force[0] + sb.force[0],
             bearing_fy: sa.force[1] + sb.force[1],
             ump_fx: fm[0],
             ump_fy: fm[1],
             airgap_min: gap_min,
             airgap_min_angle: dir,
+            t_el,
+            p_el: t_el * omega,
             bearing_upper_fx: sa.force[0],
             bearing_upper_fy: sa.force[1],
             bearing_upper_eccentricity: sa.eps,
@@ -384,5 +584,61 @@ impl MachineSim for RigidTiltingPadSim {
 
     fn clone_box(&self) -> Box<dyn MachineSim> {
         Box::new(self.clone())
+    }
+
+    fn equations(&mut self) -> &mut dyn super::equations::Equations {
+        self
+    }
+}
+
+impl super::equations::Equations for RigidTiltingPadSim {
+    fn state_now(&self) -> &State {
+        &self.int.state
+    }
+
+    fn replace_state(&mut self, s: State) -> Result<(), SimError> {
+        super::equations::replace_integrated(self, s)
+    }
+
+    fn inputs_now(&self) -> Inputs {
+        self.inputs
+    }
+
+    fn unknowns(&self) -> super::equations::Unknowns {
+        super::rigid::rigid_unknowns(&self.p, true, SLOT, self.journal_clearance())
+    }
+
+    fn layout(&self) -> super::equations::Layout<'_> {
+        super::equations::Layout::Rigid {
+            p: &self.p,
+            journals: true,
+            slot: Some(SLOT),
+        }
+    }
+
+    fn speed_source(&self) -> super::equations::SpeedSource {
+        super::equations::SpeedSource::Grid {
+            poles: self.p.pole_count,
+        }
+    }
+}
+
+impl RigidTiltingPadSim {
+    /// The smaller radial clearance of the two bearings [m] (from the laws' own ε = |e|/c_b;
+    /// the air gap when a law has no clearance).
+    fn journal_clearance(&self) -> f64 {
+        let omega = self.field_speed().max(1.0);
+        self.forces
+            .bearings
+            .iter()
+            .map(|b| {
+                let eps = b.law.evaluate([1e-9, 0.0], [0.0, 0.0], omega).eps;
+                if eps.is_finite() && eps > 0.0 {
+                    1e-9 / eps
+                } else {
+                    self.p.air_gap()
+                }
+            })
+            .fold(f64::INFINITY, f64::min)
     }
 }

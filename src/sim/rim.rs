@@ -656,6 +656,74 @@ impl MachineSim for RimSim {
     fn clone_box(&self) -> Box<dyn MachineSim> {
         Box::new(self.clone())
     }
+
+    fn equations(&mut self) -> &mut dyn super::equations::Equations {
+        self
+    }
+}
+
+impl super::equations::Equations for RimSim {
+    fn state_now(&self) -> &State {
+        &self.int.state
+    }
+
+    fn replace_state(&mut self, s: State) -> Result<(), SimError> {
+        super::equations::replace_integrated(self, s)?;
+        self.powers = self.powers_at(
+            &self.int.state.x.q,
+            &self.int.state.x.v,
+            self.int.state.theta,
+            &self.drive(&self.inputs),
+        );
+        Ok(())
+    }
+
+    fn inputs_now(&self) -> Inputs {
+        self.inputs
+    }
+
+    /// Hub (ξ, η) on the hub axes, the lead ψ, and per ring node (u, v, ψ) relative to the
+    /// hub: displacements nonlinear on the scale of the air gap (and of the bearing clearance
+    /// on the hub with tilting pads), the lead over one pole pitch.
+    fn unknowns(&self) -> super::equations::Unknowns {
+        use super::equations::Unknown;
+        let p = &self.model.p;
+        let mut gap = p.air_gap();
+        if let Some(nl) = self.active_nonlinear() {
+            let omega = self.reference_speed().max(1.0);
+            for b in &nl.bearings {
+                let eps = b.evaluate([1e-9, 0.0], [0.0, 0.0], omega).eps;
+                if eps.is_finite() && eps > 0.0 {
+                    gap = gap.min(1e-9 / eps);
+                }
+            }
+        }
+        let u = |name: String, unit: &'static str, scale: f64| Unknown { name, unit, scale };
+        let mut dofs = vec![
+            u("hub.xi".into(), "m", gap),
+            u("hub.eta".into(), "m", gap),
+            u("rotor.lead".into(), "rad", 2.0 / p.pole_count as f64),
+        ];
+        for i in 0..self.model.nr {
+            dofs.push(u(format!("rim[{i}].u"), "m", p.air_gap()));
+            dofs.push(u(format!("rim[{i}].v"), "m", p.air_gap()));
+            dofs.push(u(format!("rim[{i}].psi"), "rad", p.air_gap() / p.rim_depth));
+        }
+        super::equations::Unknowns {
+            dofs,
+            states: Vec::new(),
+        }
+    }
+
+    fn layout(&self) -> super::equations::Layout<'_> {
+        super::equations::Layout::Rim { model: &self.model }
+    }
+
+    fn speed_source(&self) -> super::equations::SpeedSource {
+        super::equations::SpeedSource::Grid {
+            poles: self.model.p.pole_count as u32,
+        }
+    }
 }
 
 /// The flexible-rim machine of a machine file: parameters, shapes (`[shapes]`), and with

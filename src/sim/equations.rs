@@ -1,0 +1,100 @@
+//! What the analyses of the linearised equations ([`crate::analysis::linear`]) ask of a
+//! machine simulation: the very equations the one stepper integrates ([`Dynamics`]: the
+//! residual R(t, Θ, q, v, a, y, ẏ) at a point), the state, what the unknowns are, and the
+//! machine's layout for naming modes. Every [`super::MachineSim`] hands itself out through
+//! [`super::MachineSim::equations`], so that `modes`, `campbell`, `frf`, `orbit` and `harmonic`
+//! linearise exactly the laws a time-domain run uses (tilting-pad films, Maxwell stress,
+//! shapes, speed states, first-order states such as an electrical machine's flux linkages),
+//! and a machine `simulate` refuses is refused by them with the same reason (they build and
+//! initialise it through [`super::build`] and [`super::MachineSim::initialize`]).
+
+use super::{Inputs, SimError};
+use crate::mechanics::rigid4dof::Rigid4DofParams;
+use crate::mechanics::rim::RimModel;
+use crate::mechanics::tilting_pad_rig::RigParams;
+use crate::solver::stepper::{Dynamics, State};
+
+/// One unknown of the equations: a second-order DOF or a first-order state.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Unknown {
+    /// Name as in the outputs where one exists (`shaft.x`, `journal_upper.x`, `rotor.lead` …).
+    pub name: String,
+    /// SI unit of the unknown.
+    pub unit: &'static str,
+    /// Size over which its laws are nonlinear (a clearance, an air gap, a pole pitch …): the
+    /// finite-difference steps of the linearisation are a small fraction of it.
+    pub scale: f64,
+}
+
+/// The unknowns of a machine: its second-order DOFs q (rates v, accelerations a) in the
+/// stepper's order, then its first-order states y.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Unknowns {
+    pub dofs: Vec<Unknown>,
+    pub states: Vec<Unknown>,
+}
+
+/// Where the rotor speed comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpeedSource {
+    /// Synchronous with the stator field, Ω = 4π f_grid / n (`n` poles): a speed is set
+    /// through the input `f_grid`.
+    Grid { poles: u32 },
+    /// Imposed (the test rig's drive): a speed is set by [`Equations::impose_speed`].
+    Imposed,
+}
+
+/// The machine behind the equations, for naming modes.
+#[derive(Clone, Copy, Debug)]
+pub enum Layout<'a> {
+    /// The rigid 4-DOF machine: rotor (x, y, θx, θy) at DOFs 0–3; with `journals` the journal
+    /// centres of bearings a and b at DOFs 4–7; `slot`: the rotor lead ψ (speed state).
+    Rigid {
+        p: &'a Rigid4DofParams,
+        journals: bool,
+        slot: Option<usize>,
+    },
+    /// The Paper A rig: rotor (x, y, θx, θy), housings of bearings a and b.
+    Rig { p: &'a RigParams },
+    /// The flexible rim on the hub frame of `mechanics::rim::speed` (slot 2: the lead ψ).
+    Rim { model: &'a RimModel },
+}
+
+/// The equations of a machine simulation and its state, for the analyses.
+pub trait Equations: Dynamics {
+    /// The state the stepper advances.
+    fn state_now(&self) -> &State;
+    /// Replace the state (t, Θ, q, v, y) at the current inputs; the rates (a, ẏ) are made
+    /// consistent.
+    fn replace_state(&mut self, s: State) -> Result<(), SimError>;
+    /// The inputs in force (those of the last initialisation or step).
+    fn inputs_now(&self) -> Inputs;
+    /// Names, units and nonlinearity scales of the unknowns.
+    fn unknowns(&self) -> Unknowns;
+    /// The machine, for naming modes.
+    fn layout(&self) -> Layout<'_>;
+    /// Where the speed comes from.
+    fn speed_source(&self) -> SpeedSource;
+    /// Impose the rotor speed [rad/s] of a machine whose speed is not a state
+    /// ([`SpeedSource::Imposed`]); the others refuse (their speed follows `f_grid`).
+    fn impose_speed(&mut self, omega: f64) -> Result<(), SimError> {
+        let _ = omega;
+        Err(SimError::Input(
+            "this machine's speed follows the grid frequency f_grid (4*pi*f_grid/n)".into(),
+        ))
+    }
+}
+
+/// [`Equations::replace_state`] for a simulation whose state is its [`super::Integration`]'s:
+/// set the state, then the consistent rates ([`super::Integrated::make_consistent`]).
+pub fn replace_integrated<T: super::Integrated>(sim: &mut T, s: State) -> Result<(), SimError> {
+    let t = s.t;
+    let now = &sim.integration().state;
+    if s.x.q.len() != now.x.q.len() || s.x.v.len() != now.x.v.len() || s.y.len() != now.y.len() {
+        return Err(SimError::State(crate::bytes::BytesError::Length));
+    }
+    sim.integration().state = s;
+    sim.integration().stepper.invalidate();
+    sim.make_consistent()
+        .map_err(|reason| SimError::Discard { time: t, reason })
+}
