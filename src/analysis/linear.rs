@@ -185,7 +185,9 @@ pub fn mean_residual(sys: &mut dyn Equations, s: &State) -> Result<DVector<f64>,
     Ok(r)
 }
 
-/// Jacobian columns `cols` at angle `theta` (central differences), as a (n + m) × cols matrix.
+/// Jacobian columns `cols` at angle `theta`, as a (n + m) × cols matrix: central differences
+/// in q, q̇ and y, one-sided in q̈ and ẏ (the equations are linear in them: M(q) q̈ + …,
+/// T ẏ + …).
 fn jacobian_columns(
     sys: &mut dyn Equations,
     s: &State,
@@ -197,13 +199,63 @@ fn jacobian_columns(
     let slot = sys.rotor_slot();
     let rows = s.x.q.len() + s.y.len();
     let mut j = DMatrix::zeros(rows, cols.len());
+    let mut r0 = None;
     for (k, &c) in cols.iter().enumerate() {
         let h = step_of(c, u, omega, &s.x.v, slot);
         let rp = residual_stepped(sys, s, theta, Some((c, h)), slot)?;
-        let rm = residual_stepped(sys, s, theta, Some((c, -h)), slot)?;
-        j.set_column(k, &((rp - rm) / (2.0 * h)));
+        let d = if matches!(c.0, Block::A | Block::Yd) {
+            if r0.is_none() {
+                r0 = Some(residual_stepped(sys, s, theta, None, slot)?);
+            }
+            (rp - r0.as_ref().expect("set")) / h
+        } else {
+            let rm = residual_stepped(sys, s, theta, Some((c, -h)), slot)?;
+            (rp - rm) / (2.0 * h)
+        };
+        j.set_column(k, &d);
     }
     Ok(j)
+}
+
+/// Whether the Jacobian changes with the rotor angle between `ta` and `tb`: the second
+/// difference of R(θ_b) − R(θ_a) along a fixed pseudo-random combination of all the columns'
+/// steps (zero, up to round-off, exactly when no column depends on Θ, but for a cancellation
+/// of measure zero).
+fn angle_dependent(
+    sys: &mut dyn Equations,
+    s: &State,
+    ta: f64,
+    tb: f64,
+    u: &Unknowns,
+    omega: f64,
+) -> Result<bool, AnalysisError> {
+    let slot = sys.rotor_slot();
+    let (n, m) = (s.x.q.len(), s.y.len());
+    let mut plus = s.clone();
+    let mut minus = s.clone();
+    let (mut tp, mut tm) = (0.0, 0.0);
+    for (k, c) in columns(n, m).into_iter().enumerate() {
+        let w = 0.5 + 0.5 * ((k as f64 + 1.0) * 0.618_033_988_749_895).fract();
+        let h = w * step_of(c, u, omega, &s.x.v, slot);
+        let (pv, mv) = match c.0 {
+            Block::Q => (&mut plus.x.q[c.1], &mut minus.x.q[c.1]),
+            Block::V => (&mut plus.x.v[c.1], &mut minus.x.v[c.1]),
+            Block::A => (&mut plus.x.a[c.1], &mut minus.x.a[c.1]),
+            Block::Y => (&mut plus.y[c.1], &mut minus.y[c.1]),
+            Block::Yd => (&mut plus.yd[c.1], &mut minus.yd[c.1]),
+        };
+        *pv += h;
+        *mv -= h;
+        if c.0 == Block::Q && Some(c.1) == slot {
+            tp += h;
+            tm -= h;
+        }
+    }
+    let r = |sys: &mut dyn Equations, st: &State, th: f64| residual_stepped(sys, st, th, None, slot);
+    let da = r(sys, &plus, ta + tp)? - r(sys, &minus, ta + tm)?;
+    let db = r(sys, &plus, tb + tp)? - r(sys, &minus, tb + tm)?;
+    let size = da.amax().max(db.amax()).max(1e-300);
+    Ok((da - db).amax() > 1e-8 * size)
 }
 
 /// The full Jacobian [∂q ∂v ∂a ∂y ∂ẏ] at `s`, the rotor-angle mean of its Θ-dependent columns;
@@ -221,10 +273,14 @@ pub fn jacobian(sys: &mut dyn Equations, s: &State) -> Result<(DMatrix<f64>, boo
     let omega = speed_of(sys, s);
     let cols = columns(n, m);
     let th0 = s.theta;
-    let ja = jacobian_columns(sys, s, th0, &cols, &u, omega)?;
     // an irrational fraction of a turn apart: no harmonic of the rotor angle repeats there
     let golden = 0.5 * (3.0 - 5f64.sqrt());
-    let jb = jacobian_columns(sys, s, th0 + 2.0 * std::f64::consts::PI * golden, &cols, &u, omega)?;
+    let thb = th0 + 2.0 * std::f64::consts::PI * golden;
+    let ja = jacobian_columns(sys, s, th0, &cols, &u, omega)?;
+    if !angle_dependent(sys, s, th0, thb, &u, omega)? {
+        return Ok((ja, false));
+    }
+    let jb = jacobian_columns(sys, s, thb, &cols, &u, omega)?;
     let scale = ja.amax().max(jb.amax()).max(1e-300);
     let varying: Vec<usize> = (0..cols.len())
         .filter(|&k| {

@@ -13,6 +13,7 @@ pub mod modal;
 pub mod modes;
 pub mod operating;
 pub mod periodic;
+pub mod report;
 pub mod rigid4dof;
 pub mod rim_frf;
 pub mod rim_modes;

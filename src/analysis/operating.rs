@@ -316,3 +316,28 @@ impl Prepared {
         Ok(o)
     }
 }
+
+impl Prepared {
+    /// The static eccentricity of the bearing centre from the stator centre [m] (the rim's
+    /// `stator.eccentricity_x/y`, which its shaft outputs include; 0 for the others).
+    pub fn static_eccentricity(&self) -> [f64; 2] {
+        if self.machine.model == crate::machine::ModelKind::FlexibleRim {
+            let g = |k: &str| self.values.0.get(k).copied().unwrap_or(0.0);
+            [g("stator.eccentricity_x"), g("stator.eccentricity_y")]
+        } else {
+            [0.0; 2]
+        }
+    }
+
+    /// Radial clearances of the upper and lower guide bearing [m] (0: linear bearings).
+    pub fn clearances(&mut self) -> (f64, f64) {
+        let [u, l] = self.sim.equations().bearing_clearances();
+        (u, l)
+    }
+
+    /// Unbalance force m_u r Ω² at speed Ω [N].
+    pub fn unbalance_force(&self, omega: f64) -> f64 {
+        let g = |k: &str| self.values.0.get(k).copied().unwrap_or(0.0);
+        g("unbalance.mass") * g("unbalance.radius") * omega * omega
+    }
+}

@@ -48,7 +48,7 @@ pub struct PeriodicOrbit {
 }
 
 /// Evaluate the harmonics at phase φ into a state (base: the operating point's t, Θ, slip, Ω̇).
-fn state_at(
+pub fn state_at_phase(
     base: &State,
     x: &[DVector<Complex64>],
     n: usize,
@@ -237,7 +237,7 @@ pub fn periodic_orbit(
     let held: Vec<usize> = if free_rotor { slot.into_iter().collect() } else { Vec::new() };
     let phases: Vec<f64> = (0..nsamp).map(|j| 2.0 * PI * j as f64 / nsamp as f64).collect();
     let sample = |x: &[DVector<Complex64>]| -> Vec<State> {
-        phases.iter().map(|&ph| state_at(point, x, n, omega, ph, slot)).collect()
+        phases.iter().map(|&ph| state_at_phase(point, x, n, omega, ph, slot)).collect()
     };
     // residual harmonics of an orbit, or None when a sample is outside the model's validity
     let evaluate = |sys: &mut dyn Equations, x: &[DVector<Complex64>]| -> Option<Vec<DVector<Complex64>>> {

@@ -149,9 +149,11 @@ pub fn modes(model: &RimModel, mats: &RimMatrices) -> Result<Vec<RimMode>, Modes
     Ok(out)
 }
 
+/// Re(xᴴ K x) = aᵀK a + bᵀK b for x = a + i b and a real K (no complex copy of K).
 fn quad(x: &DVector<Complex64>, k: &DMatrix<f64>) -> f64 {
-    let kx = k.map(|v| Complex64::new(v, 0.0)) * x;
-    x.dotc(&kx).re
+    let a = x.map(|z| z.re);
+    let b = x.map(|z| z.im);
+    a.dot(&(k * &a)) + b.dot(&(k * &b))
 }
 
 /// Fill the classification fields of `mode`.
@@ -173,12 +175,15 @@ pub fn classify(model: &RimModel, omega: f64, parts: &[DMatrix<f64>; 3], m: &DMa
         ua.push(x[dof::u(i)] + hr);
         va.push(x[dof::v(i)] + ht);
     }
+    // e^{−2πi k/N} for k = 0…N−1: the harmonic n at node i is the entry (n·i) mod N
+    let twiddle: Vec<Complex64> = (0..nr)
+        .map(|k| Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * k as f64 / nr as f64))
+        .collect();
     let coef = |f: &[Complex64], n: i64| -> Complex64 {
+        let nn = n.rem_euclid(nr as i64) as usize;
         f.iter()
             .enumerate()
-            .map(|(i, z)| {
-                z * Complex64::from_polar(1.0, -(n as f64) * 2.0 * std::f64::consts::PI * i as f64 / nr as f64)
-            })
+            .map(|(i, z)| z * twiddle[(nn * i) % nr])
             .sum::<Complex64>()
             / nr as f64
     };
@@ -205,9 +210,8 @@ pub fn classify(model: &RimModel, omega: f64, parts: &[DMatrix<f64>; 3], m: &DMa
     for i in 0..3 {
         xh[i] = x[i];
     }
-    let mh = m.map(|v| Complex64::new(v, 0.0));
-    let t_all = x.dotc(&(&mh * x)).re.max(1e-300);
-    mode.hub_fraction = (xh.dotc(&(&mh * &xh)).re / t_all).clamp(0.0, 1.0);
+    let t_all = quad(x, m).max(1e-300);
+    mode.hub_fraction = (quad(&xh, m) / t_all).clamp(0.0, 1.0);
     let wr = mode.frequency_hz;
     let fo = omega / (2.0 * std::f64::consts::PI);
     // direction on the rotor from the ± harmonics of the radial (n ≥ 1) motion

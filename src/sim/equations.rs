@@ -60,6 +60,16 @@ pub enum Layout<'a> {
     Rim { model: &'a RimModel },
 }
 
+/// A reduced model's account of what it keeps (e.g. a modal reduction of the rim), reported
+/// with every analysis of it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Reduction {
+    /// What the reduction is (e.g. "rim: 24 kept modes of the ring below 400 Hz").
+    pub description: String,
+    /// Number of kept modes (or reduced DOFs).
+    pub kept: usize,
+}
+
 /// The equations of a machine simulation and its state, for the analyses.
 pub trait Equations: Dynamics {
     /// The state the stepper advances.
@@ -75,6 +85,16 @@ pub trait Equations: Dynamics {
     fn layout(&self) -> Layout<'_>;
     /// Where the speed comes from.
     fn speed_source(&self) -> SpeedSource;
+    /// Radial clearances [m] of the upper and lower guide bearing (tilting pads; 0 for linear
+    /// bearings), from the force laws' own ε = |e|/c_b.
+    fn bearing_clearances(&self) -> [f64; 2] {
+        [0.0; 2]
+    }
+    /// The model's reduction, when its equations are a reduced form of the full model (the
+    /// analyses report it beside their results); `None`: the full model.
+    fn reduction(&self) -> Option<Reduction> {
+        None
+    }
     /// Impose the rotor speed [rad/s] of a machine whose speed is not a state
     /// ([`SpeedSource::Imposed`]); the others refuse (their speed follows `f_grid`).
     fn impose_speed(&mut self, omega: f64) -> Result<(), SimError> {
@@ -97,4 +117,15 @@ pub fn replace_integrated<T: super::Integrated>(sim: &mut T, s: State) -> Result
     sim.integration().stepper.invalidate();
     sim.make_consistent()
         .map_err(|reason| SimError::Discard { time: t, reason })
+}
+
+/// Radial clearance of a journal force law [m], from its own ε = |e|/c_b at a tiny e (0 when
+/// the law has no clearance).
+pub fn clearance_of(law: &dyn crate::bearing::force::JournalForce, omega: f64) -> f64 {
+    let eps = law.evaluate([1e-9, 0.0], [0.0, 0.0], omega.max(1.0)).eps;
+    if eps.is_finite() && eps > 0.0 {
+        1e-9 / eps
+    } else {
+        0.0
+    }
 }

@@ -299,6 +299,10 @@ impl super::equations::Equations for RigSim {
         super::equations::Layout::Rig { p: &self.p }
     }
 
+    fn bearing_clearances(&self) -> [f64; 2] {
+        [0, 1].map(|i| super::equations::clearance_of(self.forces.bearings[i].law.as_ref(), self.p.speed))
+    }
+
     fn speed_source(&self) -> super::equations::SpeedSource {
         super::equations::SpeedSource::Imposed
     }

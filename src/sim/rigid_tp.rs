@@ -621,24 +621,21 @@ impl super::equations::Equations for RigidTiltingPadSim {
             poles: self.p.pole_count,
         }
     }
+
+    fn bearing_clearances(&self) -> [f64; 2] {
+        let w = self.field_speed();
+        [0, 1].map(|i| super::equations::clearance_of(self.forces.bearings[i].law.as_ref(), w))
+    }
 }
 
 impl RigidTiltingPadSim {
-    /// The smaller radial clearance of the two bearings [m] (from the laws' own ε = |e|/c_b;
-    /// the air gap when a law has no clearance).
+    /// The smaller radial clearance of the two bearings [m] (the air gap when a law has no
+    /// clearance).
     fn journal_clearance(&self) -> f64 {
-        let omega = self.field_speed().max(1.0);
-        self.forces
-            .bearings
-            .iter()
-            .map(|b| {
-                let eps = b.law.evaluate([1e-9, 0.0], [0.0, 0.0], omega).eps;
-                if eps.is_finite() && eps > 0.0 {
-                    1e-9 / eps
-                } else {
-                    self.p.air_gap()
-                }
-            })
+        use super::equations::Equations;
+        self.bearing_clearances()
+            .into_iter()
+            .map(|c| if c > 0.0 { c } else { self.p.air_gap() })
             .fold(f64::INFINITY, f64::min)
     }
 }

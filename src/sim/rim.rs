@@ -719,6 +719,16 @@ impl super::equations::Equations for RimSim {
         super::equations::Layout::Rim { model: &self.model }
     }
 
+    fn bearing_clearances(&self) -> [f64; 2] {
+        match self.active_nonlinear() {
+            Some(nl) if nl.bearings.len() == 2 => {
+                let w = self.reference_speed();
+                [0, 1].map(|i| super::equations::clearance_of(nl.bearings[i].as_ref(), w))
+            }
+            _ => [0.0; 2],
+        }
+    }
+
     fn speed_source(&self) -> super::equations::SpeedSource {
         super::equations::SpeedSource::Grid {
             poles: self.model.p.pole_count as u32,
