@@ -40,9 +40,13 @@ pub struct DecayFit {
 pub fn left_eigenvector(a: &DMatrix<f64>, lambda: Complex64) -> Result<DVector<Complex64>, AnalysisError> {
     let n = a.nrows();
     let shift = lambda * Complex64::new(1.0 + 1e-10, 0.0) + Complex64::new(1e-12 * (1.0 + lambda.norm()), 0.0);
-    let b = DMatrix::from_fn(n, n, |i, j| Complex64::new(a[(j, i)], 0.0) - if i == j { shift } else { 0.0.into() });
+    let b = DMatrix::from_fn(n, n, |i, j| {
+        Complex64::new(a[(j, i)], 0.0) - if i == j { shift } else { 0.0.into() }
+    });
     let lu = b.lu();
-    let mut w = DVector::from_fn(n, |i, _| Complex64::new(1.0 + 0.1 * (i as f64).sin(), 0.3 * (i as f64).cos()));
+    let mut w = DVector::from_fn(n, |i, _| {
+        Complex64::new(1.0 + 0.1 * (i as f64).sin(), 0.3 * (i as f64).cos())
+    });
     for _ in 0..4 {
         w = lu
             .solve(&w)

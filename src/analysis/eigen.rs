@@ -42,7 +42,11 @@ pub struct Eigen {
 pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, AnalysisError> {
     let n = a.nrows();
     if a.ncols() != n {
-        return Err(AnalysisError::Eigen(format!("the state matrix is {}×{}, not square", n, a.ncols())));
+        return Err(AnalysisError::Eigen(format!(
+            "the state matrix is {}×{}, not square",
+            n,
+            a.ncols()
+        )));
     }
     if n > limits::EIGEN_MAX_DIMENSION {
         return Err(AnalysisError::Eigen(format!(
@@ -50,7 +54,12 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, AnalysisError> {
             limits::EIGEN_MAX_DIMENSION
         )));
     }
-    if let Some(((i, j), x)) = a.iter().enumerate().map(|(k, x)| ((k % n, k / n), x)).find(|(_, x)| !x.is_finite()) {
+    if let Some(((i, j), x)) = a
+        .iter()
+        .enumerate()
+        .map(|(k, x)| ((k % n, k / n), x))
+        .find(|(_, x)| !x.is_finite())
+    {
         return Err(AnalysisError::Eigen(format!(
             "the state matrix is not finite (entry ({i}, {j}) = {x}): the machine has a DOF without mass or stiffness, or a singular operating point"
         )));
@@ -73,7 +82,9 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, AnalysisError> {
         Complex64::new(z.re, z.im)
     });
     if values.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-        return Err(AnalysisError::Eigen("the eigenvalue solver returned non-finite eigenvalues".into()));
+        return Err(AnalysisError::Eigen(
+            "the eigenvalue solver returned non-finite eigenvalues".into(),
+        ));
     }
     for mut c in vectors.column_iter_mut() {
         let nm = c.norm();

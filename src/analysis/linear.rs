@@ -122,7 +122,13 @@ enum Block {
 /// Columns of the full Jacobian: (block, index) in the order q, v, a, y, ẏ.
 fn columns(n: usize, m: usize) -> Vec<(Block, usize)> {
     let mut c = Vec::with_capacity(3 * n + 2 * m);
-    for (b, k) in [(Block::Q, n), (Block::V, n), (Block::A, n), (Block::Y, m), (Block::Yd, m)] {
+    for (b, k) in [
+        (Block::Q, n),
+        (Block::V, n),
+        (Block::A, n),
+        (Block::Y, m),
+        (Block::Yd, m),
+    ] {
         c.extend((0..k).map(|i| (b, i)));
     }
     c

@@ -187,7 +187,8 @@ impl<'a> Namer<'a> {
                 mass,
                 j_d,
             } => {
-                let mut parts: Vec<(&str, Vec<usize>)> = vec![("rotor_translation", vec![0, 1]), ("rotor_tilt", vec![2, 3])];
+                let mut parts: Vec<(&str, Vec<usize>)> =
+                    vec![("rotor_translation", vec![0, 1]), ("rotor_tilt", vec![2, 3])];
                 if *journals {
                     parts.push(("journals", vec![4, 5, 6, 7]));
                 }
@@ -301,7 +302,7 @@ fn kinetic_shares(mass: &DMatrix<f64>, x: &DVector<Complex64>, parts: &[(&str, V
         .collect()
 }
 
-fn argmax<'s>(shares: &'s [(String, f64)]) -> &'s str {
+fn argmax(shares: &[(String, f64)]) -> &str {
     shares
         .iter()
         .fold(("", -1.0), |b, (n, v)| if *v > b.1 { (n.as_str(), *v) } else { b })

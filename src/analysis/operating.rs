@@ -113,7 +113,12 @@ pub fn static_point(sys: &mut dyn Equations, start: &State) -> Result<OperatingP
         s.x.v[k] = start.x.v[k];
     }
     let sc = |x: f64| if x.is_finite() && x > 0.0 { x } else { 1.0 };
-    let mut scale: Vec<f64> = u.dofs.iter().map(|d| sc(d.scale)).chain(u.states.iter().map(|d| sc(d.scale))).collect();
+    let mut scale: Vec<f64> = u
+        .dofs
+        .iter()
+        .map(|d| sc(d.scale))
+        .chain(u.states.iter().map(|d| sc(d.scale)))
+        .collect();
     // reset the admissibility record (e.g. the largest journal eccentricity seen)
     let _ = sys.admissible(&s);
     let mut free_rotor = false;
@@ -124,7 +129,8 @@ pub fn static_point(sys: &mut dyn Equations, start: &State) -> Result<OperatingP
         // unknown columns: ∂R̄/∂q (or ∂R̄/∂a in the free rotor slot), ∂R̄/∂y
         let mut ju = DMatrix::zeros(n + m, n + m);
         ju.view_mut((0, 0), (n + m, n)).copy_from(&j.view((0, 0), (n + m, n)));
-        ju.view_mut((0, n), (n + m, m)).copy_from(&j.view((0, 3 * n), (n + m, m)));
+        ju.view_mut((0, n), (n + m, m))
+            .copy_from(&j.view((0, 3 * n), (n + m, m)));
         if let Some(k) = slot {
             let mass = j[(k, 2 * n + k)].abs().max(1e-300);
             // no restoring torque on the lead (relative to the inertia at 1 rad/s²): free
@@ -282,7 +288,7 @@ impl Prepared {
     /// initialised state (on a copy of the machine); `None` when the speed is zero or a step fails.
     pub fn revolution(&mut self, nsamp: usize) -> Option<Vec<State>> {
         let omega = self.sim.equations().reference_speed();
-        if !(omega > 0.0) {
+        if omega.is_nan() || omega <= 0.0 {
             return None;
         }
         let mut run = self.sim.clone_box();

@@ -221,8 +221,8 @@ pub fn periodic_orbit(
         Some(g) if g.len() == order + 1 && g.iter().all(|v| v.len() == n + m) => g,
         _ => {
             let mut x = vec![DVector::zeros(n + m); order + 1];
-            for i in 0..n {
-                x[0][i] = Complex64::new(point.x.q[i], 0.0);
+            for (xi, qi) in x[0].iter_mut().zip(point.x.q.iter()) {
+                *xi = Complex64::new(*qi, 0.0);
             }
             for i in 0..m {
                 x[0][n + i] = Complex64::new(point.y[i], 0.0);
@@ -232,12 +232,24 @@ pub fn periodic_orbit(
     };
     let u = sys.unknowns();
     let sc = |s: f64| if s.is_finite() && s > 0.0 { s } else { 1.0 };
-    let scale: Vec<f64> = u.dofs.iter().map(|d| sc(d.scale)).chain(u.states.iter().map(|d| sc(d.scale))).collect();
+    let scale: Vec<f64> = u
+        .dofs
+        .iter()
+        .map(|d| sc(d.scale))
+        .chain(u.states.iter().map(|d| sc(d.scale)))
+        .collect();
     // held unknowns: a free rotor's lead
-    let held: Vec<usize> = if free_rotor { slot.into_iter().collect() } else { Vec::new() };
+    let held: Vec<usize> = if free_rotor {
+        slot.into_iter().collect()
+    } else {
+        Vec::new()
+    };
     let phases: Vec<f64> = (0..nsamp).map(|j| 2.0 * PI * j as f64 / nsamp as f64).collect();
     let sample = |x: &[DVector<Complex64>]| -> Vec<State> {
-        phases.iter().map(|&ph| state_at_phase(point, x, n, omega, ph, slot)).collect()
+        phases
+            .iter()
+            .map(|&ph| state_at_phase(point, x, n, omega, ph, slot))
+            .collect()
     };
     // residual harmonics of an orbit, or None when a sample is outside the model's validity
     let evaluate = |sys: &mut dyn Equations, x: &[DVector<Complex64>]| -> Option<Vec<DVector<Complex64>>> {
@@ -249,12 +261,19 @@ pub fn periodic_orbit(
     // row weights: 1 / (the row's stiffness scale × its unknown's scale)
     let weights: Vec<f64> = (0..n + m)
         .map(|i| {
-            let row = lin.stiffness.row(i).amax().max(lin.mass.row(i).amax() * omega * omega).max(1e-300);
+            let row = lin
+                .stiffness
+                .row(i)
+                .amax()
+                .max(lin.mass.row(i).amax() * omega * omega)
+                .max(1e-300);
             1.0 / (row * scale[i.min(scale.len() - 1)])
         })
         .collect();
     let mut rh = evaluate(sys, &x).ok_or_else(|| {
-        AnalysisError::OperatingPoint("periodic orbit: the starting orbit leaves the model's validity (bearing map, air gap)".into())
+        AnalysisError::OperatingPoint(
+            "periodic orbit: the starting orbit leaves the model's validity (bearing map, air gap)".into(),
+        )
     })?;
     let mut tangent = lin.clone();
     let mut factors: Vec<Option<nalgebra::LU<Complex64, nalgebra::Dyn, nalgebra::Dyn>>> = vec![None; order + 1];
@@ -298,7 +317,10 @@ pub fn periodic_orbit(
             dx.push(d);
         }
         if std::env::var("HB_DEBUG").is_ok() {
-            eprintln!("HB it {it} size {size:.3e} residual {:.3e}", residual_size(&rh, &weights));
+            eprintln!(
+                "HB it {it} size {size:.3e} residual {:.3e}",
+                residual_size(&rh, &weights)
+            );
         }
         if size <= 1e-10 {
             return Ok(PeriodicOrbit {
@@ -315,8 +337,11 @@ pub fn periodic_orbit(
         let mut step = 1.0;
         let mut taken = None;
         for _ in 0..=limits::LINE_SEARCH_HALVINGS {
-            let trial: Vec<DVector<Complex64>> =
-                x.iter().zip(&dx).map(|(a, d)| a + d * Complex64::new(step, 0.0)).collect();
+            let trial: Vec<DVector<Complex64>> = x
+                .iter()
+                .zip(&dx)
+                .map(|(a, d)| a + d * Complex64::new(step, 0.0))
+                .collect();
             if let Some(r) = evaluate(sys, &trial) {
                 if residual_size(&r, &weights) <= r0 || size * step <= 1e-8 {
                     taken = Some((trial, r));
@@ -334,7 +359,7 @@ pub fn periodic_orbit(
         rh = rt;
         let taken_size = size * step;
         // slow contraction or a damped step: the mean tangent along the current orbit
-        if (step < 1.0 || taken_size > 0.25 * last) && it >= retangent_at + 1 {
+        if (step < 1.0 || taken_size > 0.25 * last) && it > retangent_at {
             tangent = orbit_tangent(sys, &sample(&x), point)?;
             factors.iter_mut().for_each(|f| *f = None);
             retangent_at = it;

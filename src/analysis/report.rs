@@ -186,7 +186,11 @@ pub fn orbit_report_of(
     let slot = l.lin.slot;
     let base = &l.point.state;
     let mut samples = Vec::with_capacity(points);
-    let (mut cf, mut cb, mut mean) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+    let (mut cf, mut cb, mut mean) = (
+        Complex64::new(0.0, 0.0),
+        Complex64::new(0.0, 0.0),
+        Complex64::new(0.0, 0.0),
+    );
     for k in 0..points {
         let phi = 2.0 * PI * k as f64 / points as f64;
         let s = super::periodic::state_at_phase(base, &orbit.harmonics, n, orbit.omega, phi, slot);

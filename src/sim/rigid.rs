@@ -553,12 +553,7 @@ impl super::equations::Equations for RigidSim {
 /// The unknowns of the rigid machine: rotor (x, y, θx, θy), with `journals` the journal
 /// centres at bearings a and b (nonlinear on the scale `clearance`), and the rotor lead ψ
 /// in `slot` (nonlinear over one pole pitch, the sinusoidal torque law's period).
-pub fn rigid_unknowns(
-    p: &Rigid4DofParams,
-    journals: bool,
-    slot: usize,
-    clearance: f64,
-) -> super::equations::Unknowns {
+pub fn rigid_unknowns(p: &Rigid4DofParams, journals: bool, slot: usize, clearance: f64) -> super::equations::Unknowns {
     use super::equations::Unknown;
     let gap = p.air_gap();
     let arm = (0.5 * p.pole_height + p.pole_offset.abs()).max(1e-3);
@@ -574,7 +569,12 @@ pub fn rigid_unknowns(
         u("shaft.theta_y", "rad", gap / arm),
     ];
     if journals {
-        for n in ["journal_upper.x", "journal_upper.y", "journal_lower.x", "journal_lower.y"] {
+        for n in [
+            "journal_upper.x",
+            "journal_upper.y",
+            "journal_lower.x",
+            "journal_lower.y",
+        ] {
             dofs.push(u(n, "m", clearance));
         }
     }

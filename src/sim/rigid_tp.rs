@@ -97,8 +97,14 @@ impl RigidTiltingPadSim {
         let mut sim = RigidTiltingPadSim {
             forces: JournalForces::new(
                 vec![
-                    AttachedBearing { law: upper, b: widen(ba) },
-                    AttachedBearing { law: lower, b: widen(bb) },
+                    AttachedBearing {
+                        law: upper,
+                        b: widen(ba),
+                    },
+                    AttachedBearing {
+                        law: lower,
+                        b: widen(bb),
+                    },
                 ],
                 0.0,
             ),

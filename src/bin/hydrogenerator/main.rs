@@ -10,6 +10,7 @@ mod common;
 mod describe;
 mod frf;
 mod harmonic;
+mod linearised;
 mod modes;
 mod orbit;
 mod simulate;

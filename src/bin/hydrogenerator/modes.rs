@@ -1,19 +1,22 @@
-//! `hydrogenerator modes`: complex modes at the operating point.
+//! `hydrogenerator modes`: complex modes of the time-domain model's equations linearised about
+//! the operating point (`analysis::operating`; every machine, its bearings and magnetic laws as
+//! `simulate` runs them).
 
-use crate::common::{print_json, MachineArgs};
-use hydrogenerator::analysis::rigid4dof::classified_modes;
-use hydrogenerator::analysis::rim_modes::{self, RimMode};
-use hydrogenerator::machine::ModelKind;
-use hydrogenerator::mechanics::rigid4dof::Rigid4DofParams;
-use hydrogenerator::mechanics::rim::{RimModel, RimParams};
+use crate::common::MachineArgs;
+use hydrogenerator::analysis::operating::About;
+use hydrogenerator::analysis::rim_modes::RimMode;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     #[command(flatten)]
     pub m: MachineArgs,
-    /// Flexible-rim model: list at most this many modes (lowest natural frequencies).
+    /// List at most this many modes (lowest natural frequencies).
     #[arg(long, default_value_t = 40)]
     pub max_modes: usize,
+    /// Linearise about the running orbit (harmonic balance in this many harmonics of the
+    /// rotation) instead of the static operating point.
+    #[arg(long, value_name = "HARMONICS")]
+    pub orbit_harmonics: Option<usize>,
 }
 
 /// One text line per mode of the flexible-rim model.
@@ -45,81 +48,10 @@ pub fn rim_table(ms: &[RimMode]) {
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
-    match r.machine.model {
-        ModelKind::TiltingPadRig => {
-            Err("not available for the tilting-pad rig (nonlinear bearings): use `simulate`".into())
-        }
-        ModelKind::Rigid4Dof => {
-            let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;
-            let omega = p.speed(r.inputs.f_grid);
-            let ms = classified_modes(&p, omega, r.inputs.excitation).ok_or("singular mass matrix")?;
-            if a.m.json {
-                print_json(&serde_json::json!({
-                    "machine": r.machine.name,
-                    "model": r.machine.model.id(),
-                    "f_grid": r.inputs.f_grid,
-                    "excitation": r.inputs.excitation,
-                    "speed_rad_s": omega,
-                    "modes": ms,
-                }));
-            } else {
-                println!(
-                    "machine {} ({}), f_grid = {} Hz, speed = {omega:.4} rad/s, excitation = {}",
-                    r.machine.name,
-                    r.machine.model.id(),
-                    r.inputs.f_grid,
-                    r.inputs.excitation
-                );
-                println!(
-                    "{:>12} {:>12} {:>10}  {:<12} {:<9} note",
-                    "f_d [Hz]", "f_n [Hz]", "zeta", "kind", "whirl"
-                );
-                for m in &ms {
-                    let note = if m.mode.unstable {
-                        "UNSTABLE"
-                    } else if m.mode.overdamped {
-                        "overdamped (real eigenvalue)"
-                    } else {
-                        ""
-                    };
-                    println!(
-                        "{:12.5} {:12.5} {:10.5}  {:<12} {:<9} {note}",
-                        m.mode.frequency_hz, m.mode.natural_frequency_hz, m.mode.damping_ratio, m.kind, m.whirl
-                    );
-                }
-            }
-            Ok(())
-        }
-        ModelKind::FlexibleRim => {
-            let p = RimParams::from_values(&r.values)
-                .map_err(|e| e.to_string())?
-                .with_shapes(&r.machine.shapes);
-            let omega = p.speed(r.inputs.f_grid);
-            let model = RimModel::new(p);
-            let mats = model.matrices(omega, r.inputs.excitation).map_err(|e| e.to_string())?;
-            let mut ms = rim_modes::modes(&model, &mats).map_err(|e| e.to_string())?;
-            ms.truncate(a.max_modes);
-            if a.m.json {
-                print_json(&serde_json::json!({
-                    "machine": r.machine.name,
-                    "model": r.machine.model.id(),
-                    "f_grid": r.inputs.f_grid,
-                    "excitation": r.inputs.excitation,
-                    "speed_rad_s": omega,
-                    "frame": "rotating (frequency_hz); fixed_frame_frequency_hz as seen from the stator",
-                    "modes": ms,
-                }));
-            } else {
-                println!(
-                    "machine {} ({}), f_grid = {} Hz, speed = {omega:.4} rad/s, excitation = {}; frequencies on the rotor (rotating frame)",
-                    r.machine.name,
-                    r.machine.model.id(),
-                    r.inputs.f_grid,
-                    r.inputs.excitation
-                );
-                rim_table(&ms);
-            }
-            Ok(())
-        }
-    }
+    crate::linearised::warn_unused(&r, &a.m.sets);
+    let about = match a.orbit_harmonics {
+        Some(h) => About::Orbit { harmonics: h },
+        None => About::Static,
+    };
+    crate::linearised::modes(&r, a.m.json, a.max_modes, about)
 }

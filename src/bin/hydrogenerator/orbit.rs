@@ -1,5 +1,7 @@
 //! `hydrogenerator orbit`: steady unbalance response from the harmonic solution (rigid 4-DOF)
-//! or the periodic solution on the rotating axes (flexible rim, `analysis::rim_orbit`).
+//! or the periodic solution on the rotating axes (flexible rim, `analysis::rim_orbit`); on
+//! tilting-pad bearings the harmonic balance of the time-domain equations
+//! (`analysis::periodic`).
 
 use crate::common::{print_json, MachineArgs};
 use hydrogenerator::analysis::rigid4dof::{orbit_radii, unbalance_response};
@@ -13,10 +15,21 @@ pub struct Args {
     /// Rotor angles sampled over the revolution (flexible-rim model).
     #[arg(long, default_value_t = 360)]
     pub points: usize,
+    /// Harmonics of the rotation in the periodic orbit of a machine on tilting-pad bearings
+    /// (harmonic balance of the time-domain equations).
+    #[arg(long, default_value_t = 8)]
+    pub harmonics: usize,
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
+    crate::linearised::warn_unused(&r, &a.m.sets);
+    let tilting_pads =
+        r.machine.model == ModelKind::TiltingPadRig || r.values.0.get("bearing.model").copied().unwrap_or(0.0) != 0.0;
+    if tilting_pads {
+        // the films' forces are nonlinear: the harmonic balance of the time-domain equations
+        return crate::linearised::orbit(&r, a.m.json, a.harmonics, a.points);
+    }
     match r.machine.model {
         ModelKind::FlexibleRim => {
             use hydrogenerator::analysis::rim_orbit::{periodic_system, rim_orbit};
@@ -45,9 +58,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             }
             Ok(())
         }
-        ModelKind::TiltingPadRig => {
-            Err("not available for the tilting-pad rig (nonlinear bearings): use `simulate`".into())
-        }
+        ModelKind::TiltingPadRig => crate::linearised::orbit(&r, a.m.json, a.harmonics, a.points),
         ModelKind::Rigid4Dof => {
             let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;
             let omega = p.speed(r.inputs.f_grid);
