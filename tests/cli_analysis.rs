@@ -78,3 +78,21 @@ fn degenerate_machine_returns_in_bounded_time() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success() || e.contains("singular"), "{e}");
 }
+
+#[test]
+fn campbell_over_rotor_speed_reports_critical_speeds() {
+    let (o, _) = run(&["campbell", "--machine", "krangfors_g2", "--speed-rpm", "0:400:41", "--orders", "1,2", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let cs = v["critical_speeds"].as_array().unwrap();
+    assert!(!cs.is_empty());
+    for c in cs {
+        for key in ["rpm", "order", "damping_ratio"] {
+            assert!(c[key].is_number(), "{key}: {c}");
+        }
+        assert!(c["mode"].is_string());
+    }
+    assert_eq!(v["speeds_rpm"].as_array().unwrap().len(), 41);
+    let (bad, _) = run(&["campbell", "--speed-rpm", "400:0:3"]);
+    assert!(!bad.status.success());
+}

@@ -6,6 +6,7 @@
 //! ([`periodic`]), of a machine built and initialised as the time domain builds it.
 
 pub mod campbell;
+pub mod critical;
 pub mod decay;
 pub mod eigen;
 pub mod linear;

@@ -1,4 +1,5 @@
-//! `hydrogenerator campbell`: modes over a range of grid frequencies.
+//! `hydrogenerator campbell`: modes over a range of grid frequencies, or over rotor speed
+//! (`--speed-rpm`) with the critical speeds (`analysis::critical`).
 
 use crate::common::{print_json, MachineArgs};
 use crate::modes::rim_table;
@@ -24,10 +25,24 @@ pub struct Args {
     /// List at most this many modes per point (lowest natural frequencies).
     #[arg(long, default_value_t = 20)]
     pub max_modes: usize,
+    /// Sweep rotor speed instead of grid frequency: FROM:TO:N [rpm] (e.g. 0:400:81), on the
+    /// time-domain model's equations with modes tracked by MAC and critical speeds reported.
+    #[arg(long = "speed-rpm", value_name = "FROM:TO:N")]
+    pub speed_rpm: Option<String>,
+    /// Excitation orders (per revolution) of a speed sweep, e.g. 1,2,52.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    pub orders: Vec<f64>,
+    /// Runaway speed [rpm] for the separation margins of a speed sweep.
+    #[arg(long = "runaway-rpm", value_name = "RPM")]
+    pub runaway_rpm: Option<f64>,
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
+    if let Some(range) = &a.speed_rpm {
+        crate::linearised::warn_unused(&r, &a.m.sets);
+        return crate::linearised::campbell(&r, a.m.json, range, &a.orders, a.max_modes, a.runaway_rpm);
+    }
     if a.points == 0 || !(a.to >= a.from) || a.from < 0.0 {
         return Err("campbell: need --points >= 1 and 0 <= --from <= --to".into());
     }

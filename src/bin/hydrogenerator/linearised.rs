@@ -5,6 +5,7 @@
 //! the same reason.
 
 use crate::common::{print_json, Resolved};
+use hydrogenerator::analysis::critical::{campbell_over_speed, parse_range, SweepRequest};
 use hydrogenerator::analysis::linear::AnalysisError;
 use hydrogenerator::analysis::operating::{About, Prepared};
 use hydrogenerator::analysis::report::{modes_report, orbit_report};
@@ -120,5 +121,90 @@ pub fn orbit(r: &Resolved, json: bool, harmonics: usize, points: usize) -> Resul
         "max bearing force {:.5e} N, min air gap {:.6e} m, max eccentricity ratio upper {:.5} lower {:.5}",
         o.max_bearing_force_n, o.min_air_gap_m, o.max_bearing_upper_eccentricity, o.max_bearing_lower_eccentricity
     );
+    Ok(())
+}
+
+/// `campbell --speed-rpm FROM:TO:N`: modes over rotor speed, tracked by MAC, and the critical
+/// speeds of the excitation orders.
+pub fn campbell(
+    r: &Resolved,
+    json: bool,
+    range: &str,
+    orders: &[f64],
+    tracks: usize,
+    runaway_rpm: Option<f64>,
+) -> Result<(), String> {
+    let speeds = parse_range(range).map_err(|e| format!("--speed-rpm {e}"))?;
+    if let Some(n) = runaway_rpm {
+        if !(n.is_finite() && n > 0.0) {
+            return Err(format!("--runaway-rpm {n}: must be a finite speed > 0"));
+        }
+    }
+    let mut p = prepared(r)?;
+    let req = SweepRequest {
+        speeds_rpm: speeds,
+        orders: orders.to_vec(),
+        tracks,
+        runaway_speed_rpm: runaway_rpm,
+    };
+    let c = campbell_over_speed(&mut p, &req).map_err(|e| e.to_string())?;
+    if json {
+        let mut v = serde_json::to_value(&c).map_err(|e| e.to_string())?;
+        v["machine"] = serde_json::json!(r.machine.name);
+        v["model"] = serde_json::json!(r.machine.model.id());
+        v["frame"] = serde_json::json!("frequencies seen from the stator");
+        print_json(&v);
+        return Ok(());
+    }
+    println!(
+        "machine {} ({}): Campbell over {} speeds {:.1} … {:.1} rpm, running speed {:.2} rpm; frequencies seen from the stator",
+        r.machine.name,
+        r.machine.model.id(),
+        c.speeds_rpm.len(),
+        c.speeds_rpm[0],
+        c.speeds_rpm[c.speeds_rpm.len() - 1],
+        c.running_speed_rpm
+    );
+    for g in &c.refused {
+        println!("refused at {:.2} rpm: {}", g.rpm, g.reason);
+    }
+    println!("critical speeds (excitation line k·N/60 crossing a mode):");
+    println!(
+        "{:>10} {:>6} {:>10} {:>9} {:>7} {:>9}  mode",
+        "N [rpm]", "order", "f [Hz]", "zeta", "AF", "SM run"
+    );
+    for k in &c.critical_speeds {
+        println!(
+            "{:10.2} {:>6} {:10.4} {:9.5} {:7.2} {:8.1}%  {}{}",
+            k.rpm,
+            k.order,
+            k.frequency_hz,
+            k.damping_ratio,
+            k.amplification_factor,
+            100.0 * k.separation_margin_running,
+            k.mode,
+            if k.critically_damped {
+                " (critically damped)"
+            } else {
+                ""
+            }
+        );
+    }
+    println!("tracks (stator-frame frequency [Hz] at each speed):");
+    print!("{:>10}", "N [rpm]");
+    for t in &c.tracks {
+        print!(" {:>24}", t.label);
+    }
+    println!();
+    for (i, n) in c.speeds_rpm.iter().enumerate() {
+        print!("{n:10.2}");
+        for t in &c.tracks {
+            match &t.points[i] {
+                Some(pt) => print!(" {:>24.5}", pt.frequency_hz),
+                None => print!(" {:>24}", "-"),
+            }
+        }
+        println!();
+    }
     Ok(())
 }
