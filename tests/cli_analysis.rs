@@ -81,7 +81,16 @@ fn degenerate_machine_returns_in_bounded_time() {
 
 #[test]
 fn campbell_over_rotor_speed_reports_critical_speeds() {
-    let (o, _) = run(&["campbell", "--machine", "krangfors_g2", "--speed-rpm", "0:400:41", "--orders", "1,2", "--json"]);
+    let (o, _) = run(&[
+        "campbell",
+        "--machine",
+        "krangfors_g2",
+        "--speed-rpm",
+        "0:400:41",
+        "--orders",
+        "1,2",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let cs = v["critical_speeds"].as_array().unwrap();

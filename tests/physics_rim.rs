@@ -22,7 +22,7 @@ fn prototype(set: &[(&str, f64)]) -> ParamValues {
 }
 
 fn model(set: &[(&str, f64)]) -> RimModel {
-    RimModel::new(RimParams::from_values(&prototype(set)).unwrap())
+    RimModel::new(RimParams::from_values(&prototype(set)).unwrap_or_else(|e| panic!("{set:?}: {e}")))
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -890,4 +890,79 @@ fn unbalance_as_force_or_as_pole_mass_agree_for_a_small_mass() {
         "lag {} vs {lag}",
         angle - ha.1.atan2(ha.0)
     );
+}
+
+#[test]
+fn mesh_follows_the_pole_count() {
+    // The automatic mesh (rim.elements_per_pole = 0, the default) gives every rim at least
+    // rim::RING_MIN_ELEMENTS elements: the free ring's modes n = 2…6 and the extensional mode
+    // within 0.5 % of the continuum Timoshenko ring at 26, 52 and 104 poles for the
+    // prototype's section (0.58 m deep), within 1 % for a 1.0 m deep one; refinement
+    // approaches the continuum from
+    // above with shrinking steps.
+    use hydrogenerator::mechanics::rim::{elements_per_pole, RING_MIN_ELEMENTS};
+    assert_eq!(elements_per_pole(0, 26), 2);
+    assert_eq!(elements_per_pole(0, 52), 1);
+    assert_eq!(elements_per_pole(0, 104), 1);
+    assert_eq!(elements_per_pole(0, 20), 3);
+    assert_eq!(elements_per_pole(3, 52), 3);
+    println!(
+        "VALIDATION|free ring mesh|poles|rim depth [m]|elements|mode|continuum [Hz]|FE auto [Hz]|error|FE 2x|FE 4x"
+    );
+    for poles in [26.0, 52.0, 104.0] {
+        for depth in [0.58, 1.0] {
+            let base = [(spec::POLE_COUNT.name, poles), (spec::RIM_DEPTH.name, depth)];
+            let auto = model(&base);
+            assert!(auto.nr >= RING_MIN_ELEMENTS, "{} elements", auto.nr);
+            let e = auto.p.elements_per_pole as f64;
+            let s = auto.p.section();
+            let targets = [
+                ("bending n=2", continuum::ring_frequencies(&s, 2, 0.0, false)[0]),
+                ("bending n=3", continuum::ring_frequencies(&s, 3, 0.0, false)[0]),
+                ("bending n=4", continuum::ring_frequencies(&s, 4, 0.0, false)[0]),
+                ("bending n=5", continuum::ring_frequencies(&s, 5, 0.0, false)[0]),
+                ("bending n=6", continuum::ring_frequencies(&s, 6, 0.0, false)[0]),
+                ("extensional n=0", continuum::ring_frequencies(&s, 0, 0.0, false)[1]),
+            ];
+            let fes: Vec<Vec<f64>> = [1.0, 2.0, 4.0]
+                .iter()
+                .map(|r| {
+                    let mut set = base.to_vec();
+                    set.push((spec::RIM_ELEMENTS_PER_POLE.name, r * e));
+                    ring_distinct(&rim_modes::free_ring_frequencies(&model(&set)))
+                })
+                .collect();
+            let nearest = |f: &[f64], c: f64| {
+                f.iter()
+                    .copied()
+                    .min_by(|a, b| (a - c).abs().total_cmp(&(b - c).abs()))
+                    .unwrap()
+            };
+            for (label, c) in targets {
+                let [f1, f2, f4] = [0, 1, 2].map(|k| nearest(&fes[k], c));
+                println!(
+                    "VALIDATION|free ring mesh|{poles}|{depth}|{}|{label}|{c:.4}|{f1:.4}|{:+.3} %|{f2:.4}|{f4:.4}",
+                    auto.nr,
+                    100.0 * rel(f1, c)
+                );
+                // the deeper section (shear and rotary inertia) converges more slowly at n = 6:
+                // 0.63 % at 52 elements, 0.16 % at 104
+                let tol = if depth < 0.6 { 0.005 } else { 0.01 };
+                assert!(
+                    rel(f1, c).abs() < tol,
+                    "{poles} poles, depth {depth}: {label} {f1} vs {c}"
+                );
+                assert!(
+                    f1 >= f2 - 1e-9 && f2 >= f4 - 1e-9 && f4 >= c * (1.0 - 1e-6),
+                    "{label}: {f1} {f2} {f4} {c}"
+                );
+                assert!(
+                    (f2 - f4) <= 0.5 * (f1 - f2) + 1e-9 * c,
+                    "{label}: steps {} {}",
+                    f1 - f2,
+                    f2 - f4
+                );
+            }
+        }
+    }
 }

@@ -125,10 +125,10 @@ pub mod spec {
     );
     pub const RIM_ELEMENTS_PER_POLE: ParamSpec = ParamSpec::integer(
         "rim.elements_per_pole",
-        1,
+        0,
         16,
-        1,
-        "Curved-beam elements per pole pitch (internal nodes kept as DOFs).",
+        0,
+        "Curved-beam elements per pole pitch (internal nodes kept as DOFs); 0: automatic, the fewest giving the ring at least 52 elements (rim::RING_MIN_ELEMENTS).",
     );
     pub const RIM_GEOMETRIC: ParamSpec = ParamSpec::boolean("rim.geometric_stiffening", true, "Second-order terms of the steady spinning state: rim hoop-tension stiffness, centrifugal pendulum of the offset poles, central magnetic pull.");
     pub const RIM_PAPER_K_EXTRA: ParamSpec = ParamSpec::boolean(
@@ -311,6 +311,29 @@ pub mod spec {
     ];
 }
 
+/// Fewest ring elements of the automatic mesh (`rim.elements_per_pole = 0`).
+///
+/// Why 52: the consistent-mass curved Timoshenko elements converge from above, and the error
+/// of a ring mode of wave number n falls with the elements per wavelength N/n. Measured on
+/// the free ring of the prototype section (0.58 m deep) and of a 1.0 m deep rim
+/// (`tests/physics_rim.rs`, `mesh_follows_the_pole_count`): 52 elements keep the modes
+/// n = 2…6 and the extensional mode of the prototype's section within 0.31 % of the
+/// continuum Timoshenko ring ([`continuum`]) for any pole count, where one element per pole
+/// on 26 poles was 1.3 % off at n = 6; a 1.0 m deep section (shear and rotary inertia
+/// matter more) is 0.63 % off at n = 6 with 52 elements and 0.16 % with 104: set
+/// `rim.elements_per_pole` for deep rims or high wave numbers. 52 keeps the default
+/// 52-pole machine at one element per pole (Paper B's mesh, its tables reproduced).
+pub const RING_MIN_ELEMENTS: usize = 52;
+
+/// Elements per pole: `requested`, or with 0 the fewest e ≥ 1 with n·e ≥ [`RING_MIN_ELEMENTS`].
+pub fn elements_per_pole(requested: usize, poles: usize) -> usize {
+    if requested > 0 {
+        requested
+    } else {
+        RING_MIN_ELEMENTS.div_ceil(poles.max(1)).max(1)
+    }
+}
+
 /// Physical data of the flexible-rim machine.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RimParams {
@@ -375,7 +398,10 @@ impl RimParams {
             rim_e: v.get(&RIM_E)?,
             rim_poisson: v.get(&RIM_POISSON)?,
             shear_coefficient: v.get(&RIM_SHEAR_COEFF)?,
-            elements_per_pole: v.get_int(&RIM_ELEMENTS_PER_POLE)? as usize,
+            elements_per_pole: elements_per_pole(
+                v.get_int(&RIM_ELEMENTS_PER_POLE)? as usize,
+                v.get_int(&POLE_COUNT)? as usize,
+            ),
             geometric_stiffening: v.get_bool(&RIM_GEOMETRIC)?,
             paper_k_extra: v.get_bool(&RIM_PAPER_K_EXTRA)?,
             structural_damping: v.get(&RIM_STRUCT_DAMPING)?,
