@@ -197,3 +197,54 @@ fn paper_a_rig_modes_match_the_free_decay_without_unbalance() {
     check_decay_of("paper_a_rig", &[("unbalance.mass", 0.0)], 2, Some("translation"));
     check_decay_of("paper_a_rig", &[("unbalance.mass", 0.0)], 2, Some("tilt"));
 }
+
+/// The settled time-domain orbit of the rotor centre: `settle` revolutions from the
+/// initialised state, then one revolution of `per_rev` samples; forward synchronous radius
+/// |⟨z e^{−iΘ}⟩| and the largest radius.
+fn time_domain_orbit(p: &mut Prepared, settle: usize, per_rev: usize) -> (f64, f64) {
+    use num_complex::Complex64;
+    let inputs = p.inputs;
+    let mut run = p.sim.clone_box();
+    let omega = run.equations().reference_speed();
+    let h = 2.0 * std::f64::consts::PI / omega / per_rev as f64;
+    for _ in 0..settle * per_rev {
+        run.step(h, &inputs).unwrap();
+    }
+    let (mut fw, mut rmax) = (Complex64::new(0.0, 0.0), 0.0f64);
+    for _ in 0..per_rev {
+        let o = run.outputs();
+        let th = run.equations().state_now().theta;
+        let z = Complex64::new(o.shaft_x, o.shaft_y);
+        fw += z * Complex64::from_polar(1.0, -th) / per_rev as f64;
+        rmax = rmax.max(z.norm());
+        run.step(h, &inputs).unwrap();
+    }
+    (fw.norm(), rmax)
+}
+
+fn check_orbit(name: &str, sets: &[(&str, f64)], harmonics: usize) {
+    let (m, v) = machine(name, sets);
+    let mut p = Prepared::new(&m, &v, &Inputs::default()).unwrap();
+    let o = hydrogenerator::analysis::report::orbit_report(&mut p, harmonics, 64).unwrap();
+    let (fw, rmax) = time_domain_orbit(&mut p, 20, 400);
+    let (ef, er) = (o.forward_radius_m / fw - 1.0, o.max_radius_m / rmax - 1.0);
+    println!(
+        "{name:22} orbit: forward radius {:.6e} m, time domain {fw:.6e} m ({:+.4} %); max radius {:.6e} m, time domain {rmax:.6e} m ({:+.4} %); max eccentricity ratio {:.4}",
+        o.forward_radius_m,
+        100.0 * ef,
+        o.max_radius_m,
+        100.0 * er,
+        o.max_bearing_upper_eccentricity.max(o.max_bearing_lower_eccentricity)
+    );
+    assert!(ef.abs() < 5e-3 && er.abs() < 5e-3, "{name}: {ef:+.3e} {er:+.3e}");
+}
+
+#[test]
+fn tilting_pad_orbits_equal_the_settled_time_domain_orbit() {
+    check_orbit("paper_a_rig", &[], 16);
+    check_orbit(
+        "prototype_tilting_pad",
+        &[("unbalance.mass", 100.0), ("unbalance.radius", 4.0)],
+        8,
+    );
+}
