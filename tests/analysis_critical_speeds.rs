@@ -130,3 +130,57 @@ fn campbell_sweep_of_the_default_machine() {
         }
     }
 }
+
+#[test]
+fn critical_speeds_match_ross() {
+    // Reference: ROSS 2.3.0 (`tools/ross/g2_campbell.py`: the same rotor as a ROSS shaft line,
+    // massless Euler–Bernoulli shaft, disk, two undamped bearings), its Campbell over 0–1500 rpm
+    // in 5 rpm steps with the crossings interpolated linearly as here. The machine
+    // unmagnetised (ROSS has no magnetic pull) with undamped bearings (ROSS puts the dampers
+    // behind the shaft flexibility, [G2]'s model in front of it).
+    let ross = [
+        (2.0, 203.8186428310658),
+        (2.0, 210.4320791557126),
+        (2.0, 219.08945104948435),
+        (1.0, 345.2748722730415),
+        (1.0, 421.23372531772225),
+        (1.0, 424.2191196045739),
+        (2.0, 1321.5688790478214),
+    ];
+    let m = Machine::load("krangfors_g2", None).unwrap();
+    let mut v = m.resolved_values();
+    v.set("bearing.c_a", 0.0);
+    v.set("bearing.c_b", 0.0);
+    let inputs = Inputs {
+        excitation: 0.0,
+        ..Inputs::default()
+    };
+    let mut prep = Prepared::new(&m, &v, &inputs).unwrap();
+    let req = SweepRequest {
+        speeds_rpm: (0..=300).map(|i| 5.0 * i as f64).collect(),
+        orders: vec![1.0, 2.0],
+        tracks: 4,
+        runaway_speed_rpm: None,
+    };
+    let c = campbell_over_speed(&mut prep, &req).unwrap();
+    let ours: Vec<(f64, f64, String)> = c
+        .critical_speeds
+        .iter()
+        .map(|k| (k.order, k.rpm, k.mode.clone()))
+        .collect();
+    for (o, r) in ours.iter().zip(&ross) {
+        println!(
+            "order {} {:10.4} rpm  ROSS {:10.4} rpm ({:+.5} %)  {}",
+            o.0,
+            o.1,
+            r.1,
+            100.0 * (o.1 / r.1 - 1.0),
+            o.2
+        );
+    }
+    assert_eq!(ours.len(), ross.len(), "{ours:?}");
+    for (o, r) in ours.iter().zip(&ross) {
+        assert_eq!(o.0, r.0);
+        assert!((o.1 / r.1 - 1.0).abs() < 0.01, "{o:?} vs ROSS {r:?}");
+    }
+}

@@ -144,10 +144,10 @@ pub struct SweepRequest {
     pub runaway_speed_rpm: Option<f64>,
 }
 
-/// Modes that can carry a track: oscillating, not rigid-body.
+/// Modes that can carry a track: oscillating (damped, neutral or unstable), not rigid-body.
 fn candidates(ms: Vec<Mode>) -> Vec<Mode> {
     ms.into_iter()
-        .filter(|m| !m.overdamped && !m.neutral && m.kind != "rigid_body" && m.frequency_hz > 0.0)
+        .filter(|m| !m.overdamped && m.kind != "rigid_body" && m.frequency_hz > 0.0)
         .collect()
 }
 
@@ -226,7 +226,11 @@ pub fn campbell_over_speed(prep: &mut Prepared, req: &SweepRequest) -> Result<Ca
                 let lerp = |x: f64, y: f64| x + s * (y - x);
                 let rpm = lerp(req.speeds_rpm[i], req.speeds_rpm[i + 1]);
                 let zeta = lerp(a.damping_ratio, b.damping_ratio);
-                let af = if zeta > 0.0 { 1.0 / (2.0 * zeta) } else { f64::INFINITY };
+                let af = if zeta > super::eigen::NEUTRAL_RATIO {
+                    1.0 / (2.0 * zeta)
+                } else {
+                    f64::INFINITY
+                };
                 critical_speeds.push(CriticalSpeed {
                     rpm,
                     order: k,

@@ -93,6 +93,10 @@ impl Prepared {
     }
 }
 
+/// A rotor whose lead has less restoring stiffness than this fraction of J·ω_c² is free
+/// ([`static_point`]).
+pub const FREE_ROTOR_RATIO: f64 = 1e-8;
+
 /// Largest scaled correction |δz_i|/scale_i.
 fn scaled_norm(dz: &DVector<f64>, scale: &[f64]) -> f64 {
     dz.iter().zip(scale).map(|(d, s)| d.abs() / s).fold(0.0, f64::max)
@@ -133,8 +137,13 @@ pub fn static_point(sys: &mut dyn Equations, start: &State) -> Result<OperatingP
             .copy_from(&j.view((0, 3 * n), (n + m, m)));
         if let Some(k) = slot {
             let mass = j[(k, 2 * n + k)].abs().max(1e-300);
-            // no restoring torque on the lead (relative to the inertia at 1 rad/s²): free
-            if it == 0 && j.column(k).amax() <= 1e-12 * mass {
+            // no restoring torque on the lead: free. "None" is relative to the inertia at the
+            // frequency scale ω_c = max(Ω, 1 rad/s): a synchronising stiffness below
+            // FREE_ROTOR_RATIO·J·ω_c² (an electromechanical frequency below 1e-4 ω_c) is the
+            // round-off of the rotor-angle mean of the Θ-dependent loads (unbalance ∝ Ω²), not
+            // a torque
+            let wc = super::linear::speed_of(sys, &s).abs().max(1.0);
+            if it == 0 && j.column(k).amax() <= FREE_ROTOR_RATIO * mass * wc * wc {
                 free_rotor = true;
                 scale[k] = sc(mass.recip() * (r[k].abs() + 1.0)).max(1e-12);
             }
