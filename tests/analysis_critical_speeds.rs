@@ -64,6 +64,33 @@ fn critical_speeds_of_the_rigid_machine_match_an_independent_eigen_solution() {
             assert!(p.mac >= MAC_MIN, "{}: MAC {} at {} rpm", t.label, p.mac, p.rpm);
         }
     }
+    // through the veering of translation and tilt (the energy class of a mode changes with
+    // speed) a track keeps its label and stays on one continuous branch
+    let veering: Vec<&str> = c
+        .tracks
+        .iter()
+        .filter(|t| {
+            let kinds: Vec<&str> = t.points.iter().flatten().map(|p| p.kind.as_str()).collect();
+            kinds.windows(2).any(|w| w[0] != w[1])
+        })
+        .map(|t| t.label.as_str())
+        .collect();
+    println!("tracks through veering: {veering:?}");
+    assert!(!veering.is_empty());
+    for t in &c.tracks {
+        let pts: Vec<_> = t.points.iter().flatten().collect();
+        for w in pts.windows(2) {
+            let jump = (w[1].frequency_hz - w[0].frequency_hz).abs() / w[0].frequency_hz;
+            assert!(
+                jump < 0.05,
+                "{}: {} -> {} Hz at {} rpm",
+                t.label,
+                w[0].frequency_hz,
+                w[1].frequency_hz,
+                w[1].rpm
+            );
+        }
+    }
     let p = Rigid4DofParams::from_values(&v).unwrap();
     for k in [1.0, 2.0] {
         let mut ours: Vec<f64> = c
