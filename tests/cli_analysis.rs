@@ -105,3 +105,19 @@ fn campbell_over_rotor_speed_reports_critical_speeds() {
     let (bad, _) = run(&["campbell", "--speed-rpm", "400:0:3"]);
     assert!(!bad.status.success());
 }
+
+#[test]
+fn linear_matrix_analyses_refuse_tilting_pad_machines() {
+    for args in [
+        &["frf", "--machine", "prototype_tilting_pad"][..],
+        &["harmonic", "--machine", "krangfors_g2", "--set", "bearing.model=1"][..],
+        &["campbell", "--machine", "paper_a_rig"][..],
+    ] {
+        let (o, _) = run(args);
+        assert!(!o.status.success(), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("tilting-pad bearings"),
+            "{args:?}"
+        );
+    }
+}

@@ -43,6 +43,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         crate::linearised::warn_unused(&r, &a.m.sets);
         return crate::linearised::campbell(&r, a.m.json, range, &a.orders, a.max_modes, a.runaway_rpm);
     }
+    crate::linearised::linear_matrices_guard(&r, "campbell")?;
     if a.points == 0 || !(a.to >= a.from) || a.from < 0.0 {
         return Err("campbell: need --points >= 1 and 0 <= --from <= --to".into());
     }

@@ -34,6 +34,7 @@ pub struct Args {
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
+    crate::linearised::linear_matrices_guard(&r, "frf")?;
     if r.machine.model != ModelKind::FlexibleRim {
         return Err(format!(
             "frf: only for the flexible_rim model (machine '{}' is {})",

@@ -26,6 +26,7 @@ fn cjson(z: &Complex64) -> serde_json::Value {
 
 pub fn run(a: &Args) -> Result<(), String> {
     let r = a.m.resolve()?;
+    crate::linearised::linear_matrices_guard(&r, "harmonic")?;
     match r.machine.model {
         ModelKind::Rigid4Dof => {
             let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;

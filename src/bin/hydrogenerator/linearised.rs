@@ -208,3 +208,17 @@ pub fn campbell(
     }
     Ok(())
 }
+
+/// The analyses still on their own linear matrices (`frf`, `harmonic`, `campbell` over
+/// `f_grid`) model linear bearings only: they refuse a machine on tilting pads, and a machine
+/// that `simulate` refuses, with its reason.
+pub fn linear_matrices_guard(r: &Resolved, what: &str) -> Result<(), String> {
+    let tilting =
+        r.machine.model == ModelKind::TiltingPadRig || r.values.0.get("bearing.model").copied().unwrap_or(0.0) != 0.0;
+    if tilting {
+        return Err(format!(
+            "{what}: this machine runs on tilting-pad bearings, which {what} does not model (it uses linear bearing matrices); use `modes`, `orbit` or `campbell --speed-rpm`, which linearise the time-domain equations"
+        ));
+    }
+    prepared(r).map(|_| ())
+}
