@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{72d70937-02a6-6844-088c-2a7cbbf47d92}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{fc77513e-6128-21fc-a7f7-4811dc69c9be}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -617,8 +617,8 @@
       <Real unit="1" min="0.01" max="10.0" start="0.8333333333333334"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="rim.elements_per_pole" valueReference="24" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs)." causality="parameter" variability="fixed">
-      <Integer min="1" max="16" start="1"/>
+    <ScalarVariable name="rim.elements_per_pole" valueReference="24" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs); 0: automatic, the fewest giving the ring at least 52 elements (rim::RING_MIN_ELEMENTS)." causality="parameter" variability="fixed">
+      <Integer min="0" max="16" start="0"/>
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="rim.geometric_stiffening" valueReference="8" description="Second-order terms of the steady spinning state: rim hoop-tension stiffness, centrifugal pendulum of the offset poles, central magnetic pull." causality="parameter" variability="fixed">
