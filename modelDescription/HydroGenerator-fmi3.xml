@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroGenerator" instantiationToken="{626068bd-4bb7-55ad-7861-7249e89abeca}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroGenerator" instantiationToken="{44e86a71-1330-e499-afa5-05fc02e9666e}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -232,7 +232,7 @@
     <Float64 name="rim.E" valueReference="125" description="Young&apos;s modulus of the rim (flexible-rim model)." causality="parameter" variability="fixed" unit="Pa" min="1000000.0" max="10000000000000.0" start="210000000000.0"/>
     <Float64 name="rim.poisson" valueReference="126" description="Poisson&apos;s ratio of the rim; G = E/(2(1+nu)) (flexible-rim model)." causality="parameter" variability="fixed" unit="1" min="0.0" max="0.499" start="0.3"/>
     <Float64 name="rim.shear_coefficient" valueReference="127" description="Timoshenko shear coefficient k_s of the rim section (5/6: rectangle; Cowper: 10(1+nu)/(12+11nu))." causality="parameter" variability="fixed" unit="1" min="0.01" max="10.0" start="0.8333333333333334"/>
-    <Int64 name="rim.elements_per_pole" valueReference="128" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs)." causality="parameter" variability="fixed" min="1" max="16" start="1"/>
+    <Int64 name="rim.elements_per_pole" valueReference="128" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs); 0: automatic, the fewest giving the ring at least 52 elements (rim::RING_MIN_ELEMENTS)." causality="parameter" variability="fixed" min="0" max="16" start="0"/>
     <Boolean name="rim.geometric_stiffening" valueReference="129" description="Second-order terms of the steady spinning state: rim hoop-tension stiffness, centrifugal pendulum of the offset poles, central magnetic pull." causality="parameter" variability="fixed" start="true"/>
     <Boolean name="rim.paper_k_extra" valueReference="130" description="Paper-compatibility: add Paper B&apos;s K_extra (B(7)) to every rim element (double-counts u/R; off by default)." causality="parameter" variability="fixed" start="false"/>
     <Float64 name="rim.structural_damping" valueReference="131" description="Stiffness-proportional structural damping coefficient beta: C_s = beta (K_rim + K_plates)." causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.0001"/>
@@ -268,10 +268,10 @@
     <Float64 name="airgap.poles" valueReference="153" description="Air gap at each pole face (flexible-rim model; its minimum is airgap.min; 0 otherwise)." causality="output" variability="continuous" unit="m">
       <Dimension valueReference="41"/>
     </Float64>
-    <Float64 name="bearing.upper.pad_force" valueReference="154" description="Film force on each pad of the upper tilting-pad bearing (not computed yet: 0)." causality="output" variability="continuous" unit="N">
+    <Float64 name="bearing.upper.pad_force" valueReference="154" description="Film force on each pad of the upper tilting-pad bearing (pad k at first_pivot + 2 pi k/pads): the magnitude of the pad solver&apos;s static pad force, the load on its pivot, interpolated from the coefficient map at the journal&apos;s eccentricity and load angle (quasi-static: no squeeze film, pads at their tilt equilibrium); 0 with linear bearings or user coefficient tables." causality="output" variability="continuous" unit="N">
       <Dimension valueReference="65"/>
     </Float64>
-    <Float64 name="bearing.lower.pad_force" valueReference="155" description="Film force on each pad of the lower tilting-pad bearing (not computed yet: 0)." causality="output" variability="continuous" unit="N">
+    <Float64 name="bearing.lower.pad_force" valueReference="155" description="Film force on each pad of the lower tilting-pad bearing (pad k at first_pivot + 2 pi k/pads): the magnitude of the pad solver&apos;s static pad force, the load on its pivot, interpolated from the coefficient map at the journal&apos;s eccentricity and load angle (quasi-static: no squeeze film, pads at their tilt equilibrium); 0 with linear bearings or user coefficient tables." causality="output" variability="continuous" unit="N">
       <Dimension valueReference="86"/>
     </Float64>
   </ModelVariables>

@@ -12,6 +12,7 @@ mod common;
 mod describe;
 mod frf;
 mod harmonic;
+mod linearised;
 mod matrices;
 mod mode_table;
 mod modes;

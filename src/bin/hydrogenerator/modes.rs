@@ -1,17 +1,22 @@
-//! `hydrogenerator modes`: complex modes at the operating point.
+//! `hydrogenerator modes`: complex modes of the time-domain model's equations linearised about
+//! the operating point (`analysis::operating`; every machine, its bearings and magnetic laws as
+//! `simulate` runs them): a table, `--csv`, `--json`, and the mode shapes (`--plot`,
+//! `--animate`).
 
 use crate::common::{print_csv, print_json, MachineArgs, SpeedArgs};
+use crate::linearised::{prepared, warn_unused};
 use crate::mode_table;
-use crate::pictures::{rigid_mode_shapes, rim_mode_shapes, rim_mode_shapes_at, speed_note};
+use crate::pictures::{rigid_mode_shapes, rim_mode_shapes, rim_mode_shapes_at, speed_note, AxisLevels};
+use crate::plot;
+use hydrogenerator::analysis::modal::Mode;
+use hydrogenerator::analysis::operating::About;
+use hydrogenerator::analysis::report::{modes_report, ModesReport};
+use hydrogenerator::analysis::rim_modes::RimMode;
+use hydrogenerator::mechanics::tilting_pad_rig::RigParams;
+use hydrogenerator::sim::equations::Layout;
 
 /// Frames of the animated mode shapes (one period).
 const ANIMATION_FRAMES: usize = 24;
-use crate::plot;
-use hydrogenerator::analysis::rigid4dof::classified_modes;
-use hydrogenerator::analysis::rim_modes::{self, RimMode};
-use hydrogenerator::machine::ModelKind;
-use hydrogenerator::mechanics::rigid4dof::Rigid4DofParams;
-use hydrogenerator::mechanics::rim::{RimModel, RimParams};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -19,10 +24,14 @@ pub struct Args {
     pub m: MachineArgs,
     #[command(flatten)]
     pub speed: SpeedArgs,
-    /// Flexible-rim model: list at most this many modes (lowest natural frequencies).
+    /// List at most this many modes (lowest natural frequencies).
     #[arg(long, default_value_t = 40)]
     pub max_modes: usize,
-    /// Flexible-rim model: how many modes `--plot` draws (lowest first).
+    /// Linearise about the running orbit (harmonic balance in this many harmonics of the
+    /// rotation) instead of the static operating point.
+    #[arg(long, value_name = "HARMONICS")]
+    pub orbit_harmonics: Option<usize>,
+    /// How many modes `--plot` draws (lowest first).
     #[arg(long, default_value_t = 12)]
     pub plot_modes: usize,
     /// Flexible-rim model: also write the mode shapes as an animated SVG (FILE.svg), each mode
@@ -58,107 +67,149 @@ pub fn rim_table(ms: &[RimMode]) {
     }
 }
 
+/// A flexible-rim mode of the linearised machine as the rim pictures draw it (its shape in
+/// the constant-speed rim model's coordinates).
+fn rim_view(m: &Mode) -> Option<RimMode> {
+    Some(RimMode {
+        frequency_hz: m.frequency_hz,
+        natural_frequency_hz: m.natural_frequency_hz,
+        damping_ratio: m.damping_ratio,
+        eigenvalue_re: m.eigenvalue_re,
+        eigenvalue_im: m.eigenvalue_im,
+        overdamped: m.overdamped,
+        unstable: m.unstable,
+        kind: m.kind.clone(),
+        wave_number: m.wave_number?,
+        direction: m.whirl.clone(),
+        direction_rotor: m.direction_rotor.clone().unwrap_or_default(),
+        fixed_frame_frequency_hz: m.fixed_frame_frequency_hz,
+        membrane_fraction: m.membrane_fraction.unwrap_or(0.0),
+        hub_fraction: m
+            .energy_shares
+            .iter()
+            .filter(|(n, _)| n == "hub" || n == "lead")
+            .map(|(_, v)| v)
+            .sum(),
+        shape: m.field_shape.clone()?,
+    })
+}
+
+/// The text table of a modes report (every machine).
+fn print_text(rep: &ModesReport) {
+    println!(
+        "machine {} ({}), f_grid = {} Hz, speed = {:.4} rad/s ({:.2} rpm), excitation = {}; linearised about the {} operating point; frequencies in the {} frame",
+        rep.machine,
+        rep.model,
+        rep.f_grid,
+        rep.speed_rad_s,
+        rep.speed_rpm,
+        rep.excitation,
+        rep.operating_point.about,
+        if rep.model == "flexible_rim" { "rotating (hub)" } else { "stator" }
+    );
+    for n in &rep.notices {
+        println!("note: {n}");
+    }
+    println!(
+        "{:>12} {:>12} {:>10}  {:<17} {:>3} {:<9} {:>12} note",
+        "f_d [Hz]", "f_n [Hz]", "zeta", "kind", "n", "whirl", "stator [Hz]"
+    );
+    for m in &rep.modes {
+        println!(
+            "{:12.5} {:12.5} {:10.5}  {:<17} {:>3} {:<9} {:12.5} {}",
+            m.frequency_hz,
+            m.natural_frequency_hz,
+            m.damping_ratio,
+            m.kind,
+            m.wave_number.map_or("-".into(), |n| n.to_string()),
+            m.whirl,
+            m.fixed_frame_frequency_hz,
+            mode_table::note(m)
+        );
+    }
+}
+
 pub fn run(a: &Args) -> Result<(), String> {
     let mut r = a.m.resolve()?;
     a.speed.apply(&a.m, &mut r)?;
-    match r.machine.model {
-        ModelKind::TiltingPadRig => {
-            Err("not available for the tilting-pad rig (nonlinear bearings): use `simulate`".into())
+    warn_unused(&r, &a.m.sets);
+    if let Some(path) = &a.animate {
+        if r.machine.model != hydrogenerator::machine::ModelKind::FlexibleRim {
+            return Err(format!(
+                "--animate {}: the animated mode shapes are drawn for the flexible_rim model only (machine '{}' is {}); use --plot",
+                path.display(),
+                r.machine.name,
+                r.machine.model.id()
+            ));
         }
-        ModelKind::Rigid4Dof => {
-            let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;
-            let omega = p.speed(r.inputs.f_grid);
-            let ms = classified_modes(&p, omega, r.inputs.excitation).ok_or("singular mass matrix")?;
-            if let Some(path) = &a.m.plot {
-                let title = format!("Modes — {} (rigid 4-DOF), {}", r.machine.name, speed_note(omega));
-                plot::save(path, &rigid_mode_shapes(title, &p, &ms))?;
-            }
-            if a.m.csv {
-                print_csv(&mode_table::header(), &mode_table::rigid_rows(&ms));
-            } else if a.m.json {
-                print_json(&serde_json::json!({
-                    "machine": r.machine.name,
-                    "model": r.machine.model.id(),
-                    "f_grid": r.inputs.f_grid,
-                    "excitation": r.inputs.excitation,
-                    "speed_rad_s": omega,
-                    "frame": "fixed (stator)",
-                    "modes": mode_table::rigid_json(&ms),
-                }));
-            } else {
-                println!(
-                    "machine {} ({}), f_grid = {} Hz, speed = {omega:.4} rad/s, excitation = {}",
-                    r.machine.name,
-                    r.machine.model.id(),
-                    r.inputs.f_grid,
-                    r.inputs.excitation
-                );
-                println!(
-                    "{:>12} {:>12} {:>10}  {:<12} {:<9} note",
-                    "f_d [Hz]", "f_n [Hz]", "zeta", "kind", "whirl"
-                );
-                for m in &ms {
-                    let note = if m.mode.unstable {
-                        "UNSTABLE"
-                    } else if m.mode.overdamped {
-                        "overdamped (real eigenvalue)"
-                    } else {
-                        ""
-                    };
-                    println!(
-                        "{:12.5} {:12.5} {:10.5}  {:<12} {:<9} {note}",
-                        m.mode.frequency_hz, m.mode.natural_frequency_hz, m.mode.damping_ratio, m.kind, m.whirl
-                    );
+    }
+    let about = match a.orbit_harmonics {
+        Some(h) => About::Orbit { harmonics: h },
+        None => About::Static,
+    };
+    let mut p = prepared(&r)?;
+    let mut rep = modes_report(&mut p, about).map_err(|e| e.to_string())?;
+    rep.modes.truncate(a.max_modes);
+    let omega = rep.speed_rad_s;
+    if a.m.plot.is_some() || a.animate.is_some() {
+        let name = r.machine.name.clone();
+        match p.equations().layout() {
+            Layout::Rim { model } => {
+                let ms: Vec<RimMode> = rep.modes.iter().filter_map(rim_view).collect();
+                let title = format!("Modes of the flexible rim — {name}, {}", speed_note(omega));
+                if let Some(path) = &a.m.plot {
+                    plot::save(path, &rim_mode_shapes(title.clone(), model, &ms, a.plot_modes))?;
+                }
+                if let Some(path) = &a.animate {
+                    let frames: Vec<_> = (0..ANIMATION_FRAMES)
+                        .map(|k| {
+                            let phase = 2.0 * std::f64::consts::PI * k as f64 / ANIMATION_FRAMES as f64;
+                            rim_mode_shapes_at(title.clone(), model, &ms, a.plot_modes, phase)
+                        })
+                        .collect();
+                    plot::save_animated_svg(path, &frames, 2.0)?;
                 }
             }
-            Ok(())
-        }
-        ModelKind::FlexibleRim => {
-            let p = RimParams::from_values(&r.values)
-                .map_err(|e| e.to_string())?
-                .with_shapes(&r.machine.shapes);
-            let omega = p.speed(r.inputs.f_grid);
-            let model = RimModel::new(p);
-            let mats = model.matrices(omega, r.inputs.excitation).map_err(|e| e.to_string())?;
-            let mut ms = rim_modes::modes(&model, &mats).map_err(|e| e.to_string())?;
-            ms.truncate(a.max_modes);
-            if let Some(path) = &a.m.plot {
-                let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
-                plot::save(path, &rim_mode_shapes(title, &model, &ms, a.plot_modes))?;
-            }
-            if let Some(path) = &a.animate {
-                let title = format!("Modes of the flexible rim — {}, {}", r.machine.name, speed_note(omega));
-                let frames: Vec<_> = (0..ANIMATION_FRAMES)
-                    .map(|k| {
-                        let phase = 2.0 * std::f64::consts::PI * k as f64 / ANIMATION_FRAMES as f64;
-                        rim_mode_shapes_at(title.clone(), &model, &ms, a.plot_modes, phase)
-                    })
-                    .collect();
-                plot::save_animated_svg(path, &frames, 2.0)?;
-            }
-            if a.m.csv {
-                print_csv(&mode_table::header(), &mode_table::rim_rows(&ms));
-            } else if a.m.json {
-                print_json(&serde_json::json!({
-                    "machine": r.machine.name,
-                    "model": r.machine.model.id(),
-                    "f_grid": r.inputs.f_grid,
-                    "excitation": r.inputs.excitation,
-                    "speed_rad_s": omega,
-                    "frame": "rotating (frequency_hz); fixed_frame_frequency_hz as seen from the stator",
-                    "modes": ms,
-                }));
-            } else {
-                println!(
-                    "machine {} ({}), f_grid = {} Hz, speed = {omega:.4} rad/s, excitation = {}; frequencies on the rotor (rotating frame)",
-                    r.machine.name,
-                    r.machine.model.id(),
-                    r.inputs.f_grid,
-                    r.inputs.excitation
+            Layout::Rigid { p: rp, journals, .. } => {
+                let title = format!(
+                    "Modes — {name} ({}), {}",
+                    if journals {
+                        "rigid 4-DOF on tilting pads"
+                    } else {
+                        "rigid 4-DOF"
+                    },
+                    speed_note(omega)
                 );
-                rim_table(&ms);
+                if let Some(path) = &a.m.plot {
+                    let levels = AxisLevels::pole_edges(rp);
+                    plot::save(path, &rigid_mode_shapes(title, &levels, &rep.modes, a.plot_modes))?;
+                }
             }
-            Ok(())
+            Layout::Rig { p: rp } => {
+                let title = format!("Modes — {name} (tilting-pad rig), {}", speed_note(omega));
+                if let Some(path) = &a.m.plot {
+                    let levels = rig_levels(rp);
+                    plot::save(path, &rigid_mode_shapes(title, &levels, &rep.modes, a.plot_modes))?;
+                }
+            }
         }
+    }
+    if a.m.csv {
+        print_csv(&mode_table::header(), &mode_table::rows(&rep.modes));
+    } else if a.m.json {
+        let mut v = serde_json::to_value(&rep).map_err(|e| e.to_string())?;
+        v["modes"] = mode_table::json(&rep.modes);
+        print_json(&v);
+    } else {
+        print_text(&rep);
+    }
+    Ok(())
+}
+
+/// The rig's journals, at z = ±span/2.
+fn rig_levels(p: &RigParams) -> AxisLevels {
+    AxisLevels {
+        upper: ("upper journal".into(), 0.5 * p.span),
+        lower: ("lower journal".into(), -0.5 * p.span),
     }
 }
