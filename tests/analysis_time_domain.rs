@@ -140,7 +140,10 @@ fn a_machine_the_time_domain_refuses_is_refused_with_the_same_reason() {
     let time_domain = sim::build(&m, &v).and_then(|mut s| s.initialize(0.0, &Inputs::default()).map(|_| ()));
     let analysis = Prepared::new(&m, &v, &Inputs::default()).map(|_| ());
     let td = time_domain.expect_err("the time domain refuses it").to_string();
-    let an = analysis.err().expect("the analysis refuses it").to_string();
+    let an = match analysis {
+        Ok(()) => panic!("the analysis refuses it"),
+        Err(e) => e.to_string(),
+    };
     assert!(td.contains("statically unstable"), "{td}");
     assert_eq!(td, an);
 }
