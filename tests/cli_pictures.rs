@@ -167,6 +167,67 @@ fn campbell_pictures() {
 }
 
 #[test]
+fn campbell_over_rotor_speed_picture() {
+    // the speed sweep of the linearised machine: its MAC tracks, orders and critical speeds
+    picture(
+        "campbell_speed_g2",
+        &[
+            "campbell",
+            "--machine",
+            "krangfors_g2",
+            "--speed-rpm",
+            "0:300:16",
+            "--orders",
+            "1,2,44",
+            "--runaway-rpm",
+            "280",
+        ],
+        &[
+            "Campbell diagram over rotor speed",
+            "rotor speed [rpm]",
+            "natural frequency, stator frame [Hz]",
+            "44×",
+            "2×",
+            "crossing (critical speed)",
+            "Crossings",
+            "running speed",
+            "runaway speed",
+            "tilt forward",
+        ],
+    );
+}
+
+#[test]
+fn tilting_pad_mode_and_orbit_pictures() {
+    picture(
+        "modes_rig",
+        &["modes", "--machine", "paper_a_rig"],
+        &[
+            "Modes — paper_a_rig (tilting-pad rig)",
+            "upper journal",
+            "lower journal",
+            "Hz, ζ",
+        ],
+    );
+    picture(
+        "modes_g2_rigid_tp",
+        &["modes", "--machine", "prototype_tilting_pad", "--plot-modes", "4"],
+        &["Modes of the flexible rim", "Hz rotor", "Hz stator"],
+    );
+    picture(
+        "orbit_rig",
+        &["orbit", "--machine", "paper_a_rig"],
+        &[
+            "harmonic balance on tilting pads",
+            "rotor centre",
+            "upper bearing journal",
+            "lower bearing journal",
+            "clearance",
+        ],
+    );
+}
+
+#[test]
 fn mode_shape_pictures() {
     picture(
         "modes_rim",
@@ -381,6 +442,9 @@ fn a_closed_pipe_ends_every_command_quietly() {
         &["modes"],
         &["modes", "--machine", "krangfors_g2", "--json"],
         &["campbell", "--machine", "krangfors_g2", "--csv"],
+        &["campbell", "--machine", "krangfors_g2", "--speed-rpm", "0:300:16"],
+        &["modes", "--machine", "paper_a_rig", "--csv"],
+        &["orbit", "--machine", "paper_a_rig"],
         &["frf"],
         &["orbit", "--machine", "krangfors_g2"],
         &["harmonic", "--machine", "krangfors_g2_shapes"],
@@ -451,7 +515,7 @@ fn json_has_the_schema_version_and_the_same_mode_keys_on_every_model() {
         "unstable",
         "overdamped",
     ];
-    for machine in ["prototype", "krangfors_g2", "prototype_tilting_pad"] {
+    for machine in ["prototype", "krangfors_g2", "prototype_tilting_pad", "paper_a_rig"] {
         let v = parse(&["modes", "--machine", machine]);
         assert_eq!(v["schema_version"], 1, "{machine}");
         assert_eq!(v["machine"], machine);
@@ -465,6 +529,8 @@ fn json_has_the_schema_version_and_the_same_mode_keys_on_every_model() {
         &["campbell", "--machine", "krangfors_g2"][..],
         &["frf"],
         &["orbit", "--machine", "krangfors_g2"],
+        &["orbit", "--machine", "paper_a_rig"],
+        &["campbell", "--machine", "krangfors_g2", "--speed-rpm", "0:300:16"],
         &["harmonic", "--machine", "krangfors_g2_shapes"],
         &["ump", "--machine", "krangfors_g2", "--eps", "0.2"],
         &["params", "--machine", "krangfors_g2"],
@@ -485,6 +551,9 @@ fn csv_headers_carry_units() {
         &["modes", "--machine", "krangfors_g2"][..],
         &["campbell", "--machine", "krangfors_g2"],
         &["orbit", "--machine", "krangfors_g2"],
+        &["modes", "--machine", "paper_a_rig"],
+        &["orbit", "--machine", "paper_a_rig"],
+        &["campbell", "--machine", "krangfors_g2", "--speed-rpm", "0:300:16"],
         &["harmonic", "--machine", "krangfors_g2_shapes"],
         &["ump", "--machine", "krangfors_g2", "--eps", "0.2"],
     ] {

@@ -81,7 +81,7 @@ pub fn orbit(
             len_note("backward radius", o.backward_radius_m),
             format!("{} harmonics of the rotation", o.harmonics),
         ];
-        if o.min_air_gap_m.is_finite() {
+        if o.min_air_gap_m.is_finite() && o.min_air_gap_m > 0.0 {
             notes.push(len_note("min air gap", o.min_air_gap_m));
         }
         let curve = |label: &str, f: &dyn Fn(&OrbitSample) -> (f64, f64)| OrbitCurve {

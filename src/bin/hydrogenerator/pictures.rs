@@ -276,14 +276,14 @@ impl AxisLevels {
 /// Panels of a rigid rotor's modes (the linearised machine's modes, rotor DOFs x, y, θx, θy
 /// first): the whirl orbits of the rotor axis at two levels over one period (equal in a
 /// translation, opposed in a tilt), scaled to the largest, with the axis at phase 0 joining
-/// them. Real, rigid-body and electromechanical modes (no lateral motion) are not drawn;
-/// at most `count` panels.
+/// them. Only the rotor's modes (`translation`, `tilt`) are drawn, not real ones: the rotor
+/// hardly moves in a journal, housing or electromechanical mode; at most `count` panels.
 pub fn rigid_mode_shapes(title: String, levels: &AxisLevels, modes: &[Mode], count: usize) -> ModeShapes {
     let mut panels = Vec::new();
     for (k, m) in modes
         .iter()
         .enumerate()
-        .filter(|(_, m)| !m.overdamped && m.kind != "rigid_body" && m.kind != "electromechanical")
+        .filter(|(_, m)| !m.overdamped && (m.kind == "translation" || m.kind == "tilt"))
         .take(count)
     {
         let s = &m.shape;
@@ -337,6 +337,9 @@ pub fn rigid_mode_shapes(title: String, levels: &AxisLevels, modes: &[Mode], cou
             "whirl of the rotor axis seen".into(),
             "from above, stator frame,".into(),
             "scaled to the largest orbit".into(),
+            "rotor modes (translation, tilt);".into(),
+            "journal, housing, swing modes in".into(),
+            "the table".into(),
         ],
         columns: 4,
     }
