@@ -164,6 +164,8 @@ demo-plots: release
 	mkdir -p $(PLOTS_DIR)
 	@set -e; for ext in svg png; do \
 	  $(CLI) campbell --points 21 --plot $(PLOTS_DIR)/campbell.$$ext > $(PLOTS_DIR)/campbell.txt; \
+	  $(CLI) campbell --speed-rpm 0:250:51 --orders 1,2,52 --runaway-rpm 230 --plot $(PLOTS_DIR)/campbell_speed.$$ext > $(PLOTS_DIR)/campbell_speed.txt; \
+	  $(CLI) orbit --machine paper_a_rig --plot $(PLOTS_DIR)/orbit_rig_hb.$$ext > $(PLOTS_DIR)/orbit_rig_hb.txt; \
 	  $(CLI) orbit --machine krangfors_g2 --plot $(PLOTS_DIR)/orbit_g2.$$ext --airgap-plot $(PLOTS_DIR)/airgap.$$ext > $(PLOTS_DIR)/orbit_g2.txt; \
 	  $(CLI) modes --plot $(PLOTS_DIR)/modes.$$ext --animate $(PLOTS_DIR)/modes_animated.svg > $(PLOTS_DIR)/modes.txt; \
 	  $(CLI) orbit $(DEMO_UNBALANCE) --plot $(PLOTS_DIR)/orbit.$$ext > $(PLOTS_DIR)/orbit.txt; \
