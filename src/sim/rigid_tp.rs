@@ -22,7 +22,8 @@
 //!
 //! # Integration
 //! The one stepper ([`crate::solver::stepper`]) on the residual of these nine equations at the
-//! intermediate point, with the dense 9 × 9 tangent (modified Newton across steps,
+//! intermediate point, with the 9 × 9 tangent at fixed size (a step allocates nothing;
+//! modified Newton across steps,
 //! [`Refactorisation::across_steps`]: refreshed when the rotor speed drifts, the step length,
 //! excitation or breaker changes, or the iteration slows): mass with the
 //! unbalance coupling, C with ΩG, the damper, the films' ∂F/∂ė and the speed columns
@@ -44,17 +45,24 @@
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
+use crate::bearing::force::BearingState;
 use crate::bearing::force::JournalForce;
 use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::Rigid4DofParams;
-use crate::solver::genalpha::{Kinematics, StateForce};
+use crate::solver::genalpha::Kinematics;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, Dyn, Vector4, LU};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4, LU, U9};
 use std::sync::Arc;
+
+type V8 = SVector<f64, SLOT>;
+type M8 = SMatrix<f64, SLOT, SLOT>;
+type V9 = SVector<f64, NDOF>;
+type M9 = SMatrix<f64, NDOF, NDOF>;
+type B9 = SMatrix<f64, 2, NDOF>;
 
 /// Sub-steps per revolution at least.
 const STEPS_PER_REVOLUTION: f64 = 480.0;
@@ -80,7 +88,15 @@ pub struct RigidTiltingPadSim {
     mass: DMatrix<f64>,
     gyro: DMatrix<f64>,
     stiff: DMatrix<f64>,
-    lu: Option<LU<f64, Dyn, Dyn>>,
+    /// The same three matrices and the journal maps B (2 × 9) at fixed size, and the
+    /// factorised 9 × 9 tangent: a step allocates nothing.
+    m8: M8,
+    g8: M8,
+    k8: M8,
+    b9: [B9; 2],
+    lu: Option<LU<f64, U9, U9>>,
+    /// Largest ε seen by the kernel since the last admissibility check.
+    max_eps: f64,
 }
 
 fn v4(q: &DVector<f64>) -> Vector4<f64> {
@@ -119,7 +135,12 @@ impl RigidTiltingPadSim {
             mass: p.journal_mass_matrix(journal_mass),
             gyro: p.journal_gyroscopic(),
             stiff: DMatrix::zeros(SLOT, SLOT),
+            m8: M8::zeros(),
+            g8: M8::zeros(),
+            k8: M8::zeros(),
+            b9: [B9::zeros(); 2],
             lu: None,
+            max_eps: 0.0,
             p,
         };
         sim.set_inputs(&Inputs::default());
@@ -130,6 +151,12 @@ impl RigidTiltingPadSim {
     fn set_inputs(&mut self, inputs: &Inputs) {
         self.inputs = *inputs;
         self.stiff = self.p.journal_stiffness(inputs.excitation);
+        self.m8 = M8::from_fn(|i, j| self.mass[(i, j)]);
+        self.g8 = M8::from_fn(|i, j| self.gyro[(i, j)]);
+        self.k8 = M8::from_fn(|i, j| self.stiff[(i, j)]);
+        for (b9, b) in self.b9.iter_mut().zip(&self.forces.bearings) {
+            *b9 = B9::from_fn(|i, j| b.b[(i, j)]);
+        }
     }
 
     /// Use these magnetic loads (model, shapes) instead of the linear law without shapes.
@@ -304,19 +331,114 @@ impl RigidTiltingPadSim {
             .map_err(|e| format!("rotor-stator contact: {e}"))
     }
 
-    /// ∂F/∂Ω of the films at (q, v) and speed Ω (central difference of the laws), on the DOFs.
-    fn film_speed_derivative(&self, q: &DVector<f64>, v: &DVector<f64>, omega: f64) -> DVector<f64> {
-        let dw = 1e-6 * omega.abs().max(1.0);
-        let mut out = DVector::zeros(NDOF);
-        for b in &self.forces.bearings {
-            let e = &b.b * q;
-            let ed = &b.b * v;
-            let fp = b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega + dw).force;
-            let fm = b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega - dw).force;
-            let d = nalgebra::Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
-            out += b.b.transpose() * d;
+    /// The rotor speed Ω = ω_s + ψ̇ and the nine DOFs and rates of the point, fixed size.
+    fn kinematics(&self, at: &Point) -> (f64, V9, V9) {
+        (
+            self.field_speed() + at.v[SLOT],
+            V9::from_column_slice(at.q.as_slice()),
+            V9::from_column_slice(at.v.as_slice()),
+        )
+    }
+
+    /// Both films' laws at (B q, B q̇) and speed Ω (the largest ε kept for the range check).
+    fn bearing_states(&mut self, q: &V9, v: &V9, omega: f64) -> [BearingState; 2] {
+        self.forces.omega = omega;
+        let st = |i: usize| {
+            let (e, ed) = (self.b9[i] * q, self.b9[i] * v);
+            self.forces.bearings[i]
+                .law
+                .evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let s = [st(0), st(1)];
+        self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
+        s
+    }
+
+    /// The nine equations of the module doc at the point, the films' states given.
+    fn residual_with(
+        &self,
+        at: &Point,
+        omega: f64,
+        st: &[BearingState; 2],
+        out: &mut DVector<f64>,
+    ) -> Result<(), String> {
+        let q8 = V8::from_column_slice(&at.q.as_slice()[..SLOT]);
+        let v8 = V8::from_column_slice(&at.v.as_slice()[..SLOT]);
+        let a8 = V8::from_column_slice(&at.a.as_slice()[..SLOT]);
+        let fm = self.magnetic_residual(&at.q, at.theta)?;
+        let lat = self.m8 * a8 + self.g8 * v8 * omega + self.k8 * q8;
+        let mut f = V9::zeros();
+        for (b, s) in self.b9.iter().zip(st) {
+            f += b.transpose() * Vector2::new(s.force[0], s.force[1]);
         }
-        out
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        for i in 0..SLOT {
+            out[i] = lat[i] - f[i] - if i < 4 { fm[i] } else { 0.0 };
+        }
+        out[0] -= mr * (omega * omega * cs + at.a[SLOT] * sn);
+        out[1] -= mr * (omega * omega * sn - at.a[SLOT] * cs);
+        out[SLOT] = self.p.polar_inertia() * at.a[SLOT] + mr * (-sn * at.a[0] + cs * at.a[1]) - self.inputs.t_hyd
+            + self.electrical_torque(&at.q, &at.v);
+        Ok(())
+    }
+
+    /// c_a M + c_v C + c_q K of the module doc at the point, factorised (the films' states
+    /// given; their ∂F/∂Ω by a central difference of the laws).
+    fn factorise_with(
+        &mut self,
+        at: &Point,
+        co: &Coefficients,
+        omega: f64,
+        q: &V9,
+        v: &V9,
+        st: &[BearingState; 2],
+    ) -> Result<(), String> {
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        let mut m = M9::zeros();
+        let mut c = M9::zeros();
+        let mut k = M9::zeros();
+        m.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&self.m8);
+        c.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&(self.g8 * omega));
+        k.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&self.k8);
+        m[(SLOT, SLOT)] = self.p.polar_inertia();
+        m[(0, SLOT)] = -mr * sn;
+        m[(SLOT, 0)] = -mr * sn;
+        m[(1, SLOT)] = mr * cs;
+        m[(SLOT, 1)] = mr * cs;
+        let gv = self.g8 * v.fixed_rows::<SLOT>(0);
+        for i in 0..SLOT {
+            c[(i, SLOT)] = gv[i];
+        }
+        c[(0, SLOT)] -= 2.0 * mr * omega * cs;
+        c[(1, SLOT)] -= 2.0 * mr * omega * sn;
+        if self.inputs.breaker {
+            let law = self.law();
+            c[(SLOT, SLOT)] = law.damping;
+            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(at.q[SLOT], law.pole_pairs));
+        }
+        let dw = 1e-6 * omega.abs().max(1.0);
+        for (b, s) in self.b9.iter().zip(st) {
+            k -= b.transpose() * s.dfde * b;
+            c -= b.transpose() * s.dfdv * b;
+        }
+        for (i, b) in self.b9.iter().enumerate() {
+            let (e, ed) = (b * q, b * v);
+            let law = &self.forces.bearings[i].law;
+            let fp = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega + dw).force;
+            let fm = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega - dw).force;
+            let d = b.transpose() * Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
+            for r in 0..SLOT {
+                c[(r, SLOT)] -= d[r];
+            }
+        }
+        let lu = (m * co.a + c * co.v + k * co.q).lu();
+        if !lu.is_invertible() {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        self.lu = Some(lu);
+        Ok(())
     }
 }
 
@@ -331,81 +453,43 @@ impl Dynamics for RigidTiltingPadSim {
 
     /// The nine equations of the module doc at the point.
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
-        let omega = self.field_speed() + at.v[SLOT];
-        let (q, v, a) = (
-            at.q.rows(0, SLOT).into_owned(),
-            at.v.rows(0, SLOT).into_owned(),
-            at.a.rows(0, SLOT).into_owned(),
-        );
-        let mut f = DVector::zeros(NDOF);
-        self.forces.omega = omega;
-        self.forces.force(at.t, &at.q, &at.v, &mut f);
-        let fm = self.magnetic_residual(&at.q, at.theta)?;
-        let lat = &self.mass * &a + &self.gyro * &v * omega + &self.stiff * &q;
-        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
-        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
-        let mut r = DVector::zeros(NDOF);
-        for i in 0..SLOT {
-            r[i] = lat[i] - f[i] - if i < 4 { fm[i] } else { 0.0 };
-        }
-        r[0] -= mr * (omega * omega * cs + at.a[SLOT] * sn);
-        r[1] -= mr * (omega * omega * sn - at.a[SLOT] * cs);
-        r[SLOT] = self.p.polar_inertia() * at.a[SLOT] + mr * (-sn * at.a[0] + cs * at.a[1]) - self.inputs.t_hyd
-            + self.electrical_torque(&at.q, &at.v);
-        Ok(r)
+        let mut out = DVector::zeros(NDOF);
+        self.residual_into(at, &mut out)?;
+        Ok(out)
+    }
+
+    fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.residual_with(at, omega, &st, out)
     }
 
     fn factorise(&mut self, at: &Point, co: &Coefficients) -> Result<(), String> {
-        let omega = self.field_speed() + at.v[SLOT];
-        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
-        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
-        let mut m = DMatrix::zeros(NDOF, NDOF);
-        let mut c = DMatrix::zeros(NDOF, NDOF);
-        let mut k = DMatrix::zeros(NDOF, NDOF);
-        m.view_mut((0, 0), (SLOT, SLOT)).copy_from(&self.mass);
-        c.view_mut((0, 0), (SLOT, SLOT)).copy_from(&(&self.gyro * omega));
-        k.view_mut((0, 0), (SLOT, SLOT)).copy_from(&self.stiff);
-        m[(SLOT, SLOT)] = self.p.polar_inertia();
-        m[(0, SLOT)] = -mr * sn;
-        m[(SLOT, 0)] = -mr * sn;
-        m[(1, SLOT)] = mr * cs;
-        m[(SLOT, 1)] = mr * cs;
-        let gv = &self.gyro * at.v.rows(0, SLOT);
-        for i in 0..SLOT {
-            c[(i, SLOT)] = gv[i];
-        }
-        c[(0, SLOT)] -= 2.0 * mr * omega * cs;
-        c[(1, SLOT)] -= 2.0 * mr * omega * sn;
-        if self.inputs.breaker {
-            let law = self.law();
-            c[(SLOT, SLOT)] = law.damping;
-            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(at.q[SLOT], law.pole_pairs));
-        }
-        self.forces.omega = omega;
-        if let Some((dq, dv)) = self.forces.tangent(at.t, &at.q, &at.v) {
-            k -= dq;
-            c -= dv;
-        }
-        let dfo = self.film_speed_derivative(&at.q, &at.v, omega);
-        for i in 0..SLOT {
-            c[(i, SLOT)] -= dfo[i];
-        }
-        self.lu = Some((m * co.a + c * co.v + k * co.q).lu());
-        Ok(())
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.factorise_with(at, co, omega, &q, &v, &st)
+    }
+
+    fn factorise_residual(&mut self, at: &Point, co: &Coefficients, out: &mut DVector<f64>) -> Result<(), String> {
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.factorise_with(at, co, omega, &q, &v, &st)?;
+        self.residual_with(at, omega, &st, out)
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
-        self.lu
-            .as_ref()
-            .and_then(|lu| lu.solve(r))
-            .ok_or_else(|| "integration failed: effective matrix is singular".into())
+        let mut x = r.clone();
+        self.solve_in_place(&mut x)?;
+        Ok(x)
     }
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
         let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
-        if !lu.solve_mut(r) {
+        let mut x = V9::from_column_slice(r.as_slice());
+        if !lu.solve_mut(&mut x) {
             return Err("integration failed: effective matrix is singular".into());
         }
+        r.as_mut_slice().copy_from_slice(x.as_slice());
         Ok(())
     }
 
@@ -420,7 +504,7 @@ impl Dynamics for RigidTiltingPadSim {
     /// The journals inside the bearing maps at every evaluation of the sub-step, the air gap
     /// open at its end.
     fn admissible(&mut self, s: &State) -> Result<(), String> {
-        let eps = self.forces.take_max_eps();
+        let eps = std::mem::take(&mut self.max_eps).max(self.forces.take_max_eps());
         let lim = self.forces.eps_limit();
         if eps > lim {
             return Err(format!(
@@ -535,10 +619,16 @@ impl MachineSim for RigidTiltingPadSim {
             // Ω is continuous: the slip takes the change of the field speed
             self.int.state.x.v[SLOT] += self.p.speed(old.f_grid) - self.p.speed(inputs.f_grid);
         }
-        self.set_inputs(inputs);
+        // the matrices are rebuilt only when the inputs change (a step allocates nothing)
+        let changed = *inputs != old;
+        if changed {
+            self.set_inputs(inputs);
+        }
         if let Err(e) = self.check_step(h) {
             self.int.state.x.v[SLOT] += self.p.speed(inputs.f_grid) - self.p.speed(old.f_grid);
-            self.set_inputs(&old);
+            if changed {
+                self.set_inputs(&old);
+            }
             return Err(e);
         }
         if inputs.excitation != old.excitation || inputs.breaker != old.breaker {
