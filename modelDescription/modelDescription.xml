@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{b7dea5d4-95a2-045f-2965-c2cd63bff06c}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{2d6983f5-dfd3-ac75-31be-4ca3edc7588d}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -469,7 +469,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="bearing.upper.secant_damping" valueReference="5" description="Apply the secant average A(10) to the damping of the upper bearing too (default: stiffness only)." causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing.upper.secant_damping" valueReference="5" description="Apply the secant average [PaperA, eq. 10] to the damping of the upper bearing too (default: stiffness only)." causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 87 -->
@@ -553,7 +553,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="bearing.lower.secant_damping" valueReference="8" description="Apply the secant average A(10) to the damping of the lower bearing too (default: stiffness only)." causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing.lower.secant_damping" valueReference="8" description="Apply the secant average [PaperA, eq. 10] to the damping of the lower bearing too (default: stiffness only)." causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 108 -->
@@ -757,15 +757,15 @@
       <Real unit="1" min="0.01" max="10.0" start="0.8333333333333334"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="rim.elements_per_pole" valueReference="25" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs)." causality="parameter" variability="fixed">
-      <Integer min="1" max="16" start="1"/>
+    <ScalarVariable name="rim.elements_per_pole" valueReference="25" description="Curved-beam elements per pole pitch (internal nodes kept as DOFs); 0: automatic, the fewest giving the ring at least 52 elements (rim::RING_MIN_ELEMENTS)." causality="parameter" variability="fixed">
+      <Integer min="0" max="16" start="0"/>
     </ScalarVariable>
     <!-- index 159 -->
     <ScalarVariable name="rim.geometric_stiffening" valueReference="10" description="Second-order terms of the steady spinning state: rim hoop-tension stiffness, centrifugal pendulum of the offset poles, central magnetic pull." causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="rim.paper_k_extra" valueReference="11" description="Paper-compatibility: add Paper B&apos;s K_extra (B(7)) to every rim element (double-counts u/R; off by default)." causality="parameter" variability="fixed">
+    <ScalarVariable name="rim.paper_k_extra" valueReference="11" description="Paper-compatibility: add Paper B&apos;s K_extra ([PaperB, eq. 7]) to every rim element (double-counts u/R; off by default)." causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 161 -->

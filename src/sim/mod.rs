@@ -16,6 +16,7 @@
 
 pub mod arrays;
 pub mod electrical;
+pub mod equations;
 pub mod outputs;
 pub mod rig;
 pub mod rigid;
@@ -260,6 +261,9 @@ pub trait MachineSim: Send {
         let _ = which;
         out.clear();
     }
+    /// The equations the stepper integrates and the state, for the analyses of the
+    /// linearised equations ([`equations`], `crate::analysis::linear`).
+    fn equations(&mut self) -> &mut dyn equations::Equations;
     /// The field voltage E_fd,0 [pu] of the start (`init.E_fd`; 0 without the salient-pole
     /// model).
     fn start_field(&self) -> f64 {

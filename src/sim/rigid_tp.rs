@@ -1,18 +1,47 @@
-//! The rigid 4-DOF machine with tilting-pad guide bearings (`bearing.model = 1`): journal
-//! DOFs at bearings a and b (`mechanics::rigid4dof_journals`), Paper A's force law on each
-//! journal (`bearing::force`) in the one stepper ([`crate::solver::stepper`]) with its exact
-//! tangent in the dense 8 × 8 Newton tangent (fresh at every sub-step), sub-steps no longer
-//! than `solver.max_step` and 1/480 of a revolution. The magnetic loads beyond −e²K_m q
-//! (shapes, the Maxwell law) are in the same Newton residual at the intermediate point (the
-//! Maxwell remainder is not in the tangent; its stiffness is small against the bearings' and
-//! the iteration contracts fast). A sub-step whose journal left a bearing's coefficient map or
-//! that closed the air gap is discarded.
-//! Speed ω = 4π f_grid / n as the linear machine; the bearing maps are computed at the
-//! speed of the initial f_grid and scaled with ω (exact for the isoviscous film).
-//! Start: at rest, then (with `init.steady_state`) 40 revolutions before t0.
+//! The rigid 4-DOF machine with tilting-pad guide bearings (`bearing.model = 1`), with the
+//! rotor speed and angle as states like every other machine of the product.
 //!
-//! The speed is imposed here (not a state, unlike the linear-bearing machine of
-//! [`super::rigid`]): the inputs T_hyd and breaker are not used, T_el and P_el stay 0.
+//! # Equations
+//! DOFs q = (x, y, θx, θy, x_a, y_a, x_b, y_b, ψ): the rotor, the journal centres at bearings
+//! a and b (`mechanics::rigid4dof_journals`), and in the rotor slot [`SLOT`] = 8 the lead
+//! ψ = Θ − Θ_s of the hub over the stator field (rate: the slip Ω − ω_s, acceleration Ω̇), as
+//! the linear-bearing machine of [`super::rigid`], whose derivation (Lagrange's equations of
+//! the rotor with its unbalance point mass m_u at radius r) applies unchanged:
+//!
+//! M q̈ + Ω G q̇ + (K_shaft − e²K_m) q = m_u r (Ω² ê_u − Ω̇ S ê_u) + Σ Bᵀ F(B q, B q̇, Ω) + F_mag(q, Θ),
+//! (J_p + m_u r²) Ω̇ + m_u r (S ê_u)·(ẍ, ÿ) = T_hyd − T_el(ψ, Ω − ω_s),
+//!
+//! ê_u = (cos(Θ + φ_u), sin(Θ + φ_u)), M the rotor mass with the journal masses, G the
+//! gyroscopic matrix per unit speed, F Paper A's film force on each journal (`bearing::force`)
+//! at the **instantaneous** speed Ω (its stiffness scales with Ω, exact for the isoviscous
+//! film; the maps are computed at the speed of the initial f_grid), T_el the synchronous
+//! torque law of [`Rigid4DofParams::sync_torque`] (zero with the breaker open). A rigid
+//! rotor with the breaker open and no unbalance accelerates at exactly Ω̇ = T_hyd/J. The
+//! energy E = ½q̇ᵀMq̇ + ½qᵀ(K_shaft − e²K_m)q + ½(J_p + m_u r²)Ω² + m_u rΩ (ẋ, ẏ)·S ê_u obeys
+//! dE/dt = (T_hyd − T_el)Ω + Σ F·ė (the film's power, conservative only for a potential law).
+//!
+//! # Integration
+//! The one stepper ([`crate::solver::stepper`]) on the residual of these nine equations at the
+//! intermediate point, with the 9 × 9 tangent at fixed size (a step allocates nothing;
+//! modified Newton across steps,
+//! [`Refactorisation::across_steps`]: refreshed when the rotor speed drifts, the step length,
+//! excitation or breaker changes, or the iteration slows): mass with the
+//! unbalance coupling, C with ΩG, the damper, the films' ∂F/∂ė and the speed columns
+//! (∂(ΩG q̇)/∂Ω, the unbalance's 2ΩΩ̇ terms, the film's ∂F/∂Ω by a central difference of the
+//! law), K with the shaft, −e²K_m, the films' ∂F/∂e and the torque law's slope. The magnetic
+//! loads beyond −e²K_m q (shapes, the Maxwell law) are in the residual at q and Θ of the
+//! intermediate point (their remainder is not in the tangent; the iteration contracts fast).
+//! Sub-steps no longer than `solver.max_step` and 1/480 of a revolution at the larger of the
+//! field speed and the rotor speed. A sub-step whose journal left a bearing's coefficient map
+//! or that closed the air gap is discarded.
+//!
+//! # Start
+//! Refused first, with the reason, when the bearings cannot support the machine
+//! ([`RigidTiltingPadSim::check_support`]). Breaker closed on a synchronising torque: ψ at
+//! T_el(ψ) = T_hyd, speed ω_s; otherwise the speed `init.speed` (breaker open) or ω_s. With
+//! `init.steady_state` and a steady operating point (synchronous, or T_hyd = 0 at a nonzero
+//! speed) 40 revolutions run before t0 to reach the periodic orbit (the film damps the start
+//! transient by many orders in that time).
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
@@ -20,42 +49,58 @@ use crate::bearing::force::BearingState;
 use crate::bearing::force::JournalForce;
 use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
+use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::Rigid4DofParams;
-use crate::mechanics::rigid4dof_journals::NDOF;
 use crate::solver::genalpha::Kinematics;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4, LU, U8};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4, LU, U9};
 use std::sync::Arc;
 
-type V8 = SVector<f64, NDOF>;
-type M8 = SMatrix<f64, NDOF, NDOF>;
+type V8 = SVector<f64, SLOT>;
+type M8 = SMatrix<f64, SLOT, SLOT>;
+type V9 = SVector<f64, NDOF>;
+type M9 = SMatrix<f64, NDOF, NDOF>;
+type B9 = SMatrix<f64, 2, NDOF>;
 
 /// Sub-steps per revolution at least.
 const STEPS_PER_REVOLUTION: f64 = 480.0;
+
+/// The rotor slot: lead ψ, slip Ω − ω_s, Ω̇ (after the rotor and the two journals).
+pub const SLOT: usize = crate::mechanics::rigid4dof_journals::NDOF;
+
+/// Number of second-order DOFs: rotor (4), journals (4), rotor lead.
+pub const NDOF: usize = SLOT + 1;
 
 #[derive(Clone)]
 pub struct RigidTiltingPadSim {
     pub p: Rigid4DofParams,
     settings: SolverSettings,
-    journal_mass: f64,
-    /// Time, rotor angle Θ = ω t, the 8 DOFs (rotor, then the journals).
+    /// Time, rotor angle Θ, the 9 DOFs (rotor, journals, lead ψ).
     int: Integration,
     inputs: Inputs,
     pub forces: JournalForces,
     /// Magnetic loads beyond −e²K_m q (shapes, Maxwell law), [`RigidMagnetics::residual_force`].
     mag: RigidMagnetics,
-    /// M, C, K at the current inputs, and the factorised tangent of the stepper.
-    mats: (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
-    /// M, G (per unit speed), K at the current excitation, and the journal maps B, fixed size.
+    /// The 8-DOF mass (rotor and journals), gyroscopic matrix per unit speed and stiffness
+    /// (shaft, −e²K_m at the current excitation).
+    mass: DMatrix<f64>,
+    gyro: DMatrix<f64>,
+    stiff: DMatrix<f64>,
+    /// The same three matrices and the journal maps B (2 × 9) at fixed size, and the
+    /// factorised 9 × 9 tangent: a step allocates nothing.
     m8: M8,
     g8: M8,
     k8: M8,
-    b8: [SMatrix<f64, 2, NDOF>; 2],
-    lu: Option<LU<f64, U8, U8>>,
+    b9: [B9; 2],
+    lu: Option<LU<f64, U9, U9>>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
+}
+
+fn v4(q: &DVector<f64>) -> Vector4<f64> {
+    Vector4::new(q[0], q[1], q[2], q[3])
 }
 
 impl RigidTiltingPadSim {
@@ -66,30 +111,34 @@ impl RigidTiltingPadSim {
         upper: Arc<dyn JournalForce>,
         lower: Arc<dyn JournalForce>,
     ) -> Self {
+        // the journal maps of the 8 lateral DOFs, widened to the 9 DOFs (ψ last)
+        let widen = |b: DMatrix<f64>| DMatrix::from_fn(2, NDOF, |i, j| if j < SLOT { b[(i, j)] } else { 0.0 });
         let [ba, bb] = p.journal_maps();
-        let b8 = [
-            SMatrix::<f64, 2, NDOF>::from_fn(|i, j| ba[(i, j)]),
-            SMatrix::<f64, 2, NDOF>::from_fn(|i, j| bb[(i, j)]),
-        ];
-        let g = p.journal_gyroscopic();
         let mut sim = RigidTiltingPadSim {
             forces: JournalForces::new(
                 vec![
-                    AttachedBearing { law: upper, b: ba },
-                    AttachedBearing { law: lower, b: bb },
+                    AttachedBearing {
+                        law: upper,
+                        b: widen(ba),
+                    },
+                    AttachedBearing {
+                        law: lower,
+                        b: widen(bb),
+                    },
                 ],
                 0.0,
             ),
             int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(NDOF, 0)),
             settings,
-            journal_mass,
             inputs: Inputs::default(),
             mag: RigidMagnetics::linear_of(&p),
-            mats: (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0), DMatrix::zeros(0, 0)),
+            mass: p.journal_mass_matrix(journal_mass),
+            gyro: p.journal_gyroscopic(),
+            stiff: DMatrix::zeros(SLOT, SLOT),
             m8: M8::zeros(),
-            g8: M8::from_fn(|i, j| g[(i, j)]),
+            g8: M8::zeros(),
             k8: M8::zeros(),
-            b8,
+            b9: [B9::zeros(); 2],
             lu: None,
             max_eps: 0.0,
             p,
@@ -98,78 +147,26 @@ impl RigidTiltingPadSim {
         sim
     }
 
-    /// Take the inputs: the matrices at their speed and excitation.
+    /// Take the inputs: the stiffness at their excitation.
     fn set_inputs(&mut self, inputs: &Inputs) {
         self.inputs = *inputs;
-        let omega = self.p.speed(inputs.f_grid);
-        self.forces.omega = omega;
-        self.mats = (
-            self.p.journal_mass_matrix(self.journal_mass),
-            self.p.journal_gyroscopic() * omega,
-            self.p.journal_stiffness(inputs.excitation),
-        );
-        let (m, _, k) = &self.mats;
-        self.m8 = M8::from_fn(|i, j| m[(i, j)]);
-        self.k8 = M8::from_fn(|i, j| k[(i, j)]);
-    }
-
-    /// Both bearings' law at (q, v) and speed ω (the largest ε is kept for the range check).
-    fn bearings(&mut self, q: &V8, v: &V8, omega: f64) -> [BearingState; 2] {
-        let st = |i: usize| {
-            let (e, ed) = (self.b8[i] * q, self.b8[i] * v);
-            self.forces.bearings[i]
-                .law
-                .evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
-        };
-        let s = [st(0), st(1)];
-        self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
-        s
-    }
-
-    /// M a + ω_ref G v + K q − F_unbalance(Θ) − Σ Bᵀ F − (Q_mag − e²K_m q), the bearings'
-    /// states given.
-    fn residual_with(&self, at: &Point, st: &[BearingState; 2], out: &mut DVector<f64>) -> Result<(), String> {
-        let (q, v, a) = (
-            V8::from_column_slice(at.q.as_slice()),
-            V8::from_column_slice(at.v.as_slice()),
-            V8::from_column_slice(at.a.as_slice()),
-        );
-        let omega = at.omega_ref;
-        let mut r = self.m8 * a + self.g8 * v * omega + self.k8 * q;
-        let fu = self.p.unbalance_force(at.theta, omega);
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
-        let fm = self
-            .mag
-            .residual_force(&q4, at.theta, self.inputs.excitation)
-            .map_err(|e| format!("rotor-stator contact: {e}"))?;
-        for i in 0..4 {
-            r[i] -= fu[i] + fm[i];
+        self.stiff = self.p.journal_stiffness(inputs.excitation);
+        self.m8 = M8::from_fn(|i, j| self.mass[(i, j)]);
+        self.g8 = M8::from_fn(|i, j| self.gyro[(i, j)]);
+        self.k8 = M8::from_fn(|i, j| self.stiff[(i, j)]);
+        for (b9, b) in self.b9.iter_mut().zip(&self.forces.bearings) {
+            *b9 = B9::from_fn(|i, j| b.b[(i, j)]);
         }
-        for (b, s) in self.b8.iter().zip(st) {
-            r -= b.transpose() * Vector2::new(s.force[0], s.force[1]);
-        }
-        out.as_mut_slice().copy_from_slice(r.as_slice());
-        Ok(())
-    }
-
-    /// c_a M + c_v ω_ref G + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised.
-    fn factorise_with(&mut self, at: &Point, c: &Coefficients, st: &[BearingState; 2]) -> Result<(), String> {
-        let mut j = self.m8 * c.a + self.g8 * (c.v * at.omega_ref) + self.k8 * c.q;
-        for (b, s) in self.b8.iter().zip(st) {
-            j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
-        }
-        let lu = j.lu();
-        if !lu.is_invertible() {
-            return Err("integration failed: effective matrix is singular".into());
-        }
-        self.lu = Some(lu);
-        Ok(())
     }
 
     /// Use these magnetic loads (model, shapes) instead of the linear law without shapes.
     pub fn with_magnetics(mut self, mag: RigidMagnetics) -> Self {
         self.mag = mag;
         self
+    }
+
+    pub fn magnetics(&self) -> &RigidMagnetics {
+        &self.mag
     }
 
     pub fn from_values(
@@ -193,6 +190,50 @@ impl RigidTiltingPadSim {
         let omega_ref = p.speed(Inputs::default().f_grid);
         let [fu, fl] = crate::bearing::spec::bearing_pair(values, &machine.bearing_coefficients, omega_ref, ctx)?;
         Ok(Self::new(p, settings, jm, fu, fl))
+    }
+
+    /// Field speed ω_s = 4π f_grid / n of the inputs [rad/s].
+    fn field_speed(&self) -> f64 {
+        self.p.speed(self.inputs.f_grid)
+    }
+
+    /// Rotor speed Ω [rad/s].
+    pub fn omega(&self) -> f64 {
+        self.field_speed() + self.int.state.x.v[SLOT]
+    }
+
+    /// Hub angle Θ [rad].
+    pub fn angle(&self) -> f64 {
+        self.int.state.theta
+    }
+
+    fn law(&self) -> SyncTorque {
+        self.p.sync_torque(self.inputs.excitation)
+    }
+
+    /// Electrical torque at (ψ, slip) (0 with the breaker open).
+    pub fn electrical_torque(&self, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+        if !self.inputs.breaker {
+            return 0.0;
+        }
+        let law = self.law();
+        law.torque(wrap_lead(q[SLOT], law.pole_pairs), v[SLOT])
+    }
+
+    /// Kinetic energy (rotor, journals, spin, unbalance coupling) and potential energy of the
+    /// shaft and the linear magnetic law [J] (the film's energy is not included: its law need
+    /// not have a potential).
+    pub fn energy(&self) -> (f64, f64) {
+        let s = &self.int.state.x;
+        let lat = s.v.rows(0, SLOT).into_owned();
+        let ql = s.q.rows(0, SLOT).into_owned();
+        let omega = self.omega();
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let phi = self.angle() + self.p.unbalance_angle;
+        let kinetic = 0.5 * lat.dot(&(&self.mass * &lat))
+            + 0.5 * self.p.polar_inertia() * omega * omega
+            + mr * omega * (-lat[0] * phi.sin() + lat[1] * phi.cos());
+        (kinetic, 0.5 * ql.dot(&(&self.stiff * &ql)))
     }
 
     /// Refuse, at initialisation and with the reason, a bearing geometry that cannot support
@@ -266,20 +307,151 @@ impl RigidTiltingPadSim {
         &self.int.state.x
     }
 
+    /// Replace the state (9 components, as [`RigidTiltingPadSim::state`]) at the current time
+    /// and inputs; the acceleration is made consistent.
+    pub fn set_state(&mut self, q: DVector<f64>, v: DVector<f64>) -> Result<(), SimError> {
+        if q.len() != NDOF || v.len() != NDOF {
+            return Err(SimError::State(crate::bytes::BytesError::Length));
+        }
+        self.int.state.x.q = q;
+        self.int.state.x.v = v;
+        self.set_acceleration()
+    }
+
     fn set_acceleration(&mut self) -> Result<(), SimError> {
         let t = self.int.state.t;
         self.make_consistent()
             .map_err(|reason| SimError::Discard { time: t, reason })
     }
+
+    /// Magnetic load beyond −e²K_m q on the rotor DOFs at (q, Θ) (shapes, Maxwell law).
+    fn magnetic_residual(&self, q: &DVector<f64>, theta: f64) -> Result<Vector4<f64>, String> {
+        self.mag
+            .residual_force(&v4(q), theta, self.inputs.excitation)
+            .map_err(|e| format!("rotor-stator contact: {e}"))
+    }
+
+    /// The rotor speed Ω = ω_s + ψ̇ and the nine DOFs and rates of the point, fixed size.
+    fn kinematics(&self, at: &Point) -> (f64, V9, V9) {
+        (
+            self.field_speed() + at.v[SLOT],
+            V9::from_column_slice(at.q.as_slice()),
+            V9::from_column_slice(at.v.as_slice()),
+        )
+    }
+
+    /// Both films' laws at (B q, B q̇) and speed Ω (the largest ε kept for the range check).
+    fn bearing_states(&mut self, q: &V9, v: &V9, omega: f64) -> [BearingState; 2] {
+        self.forces.omega = omega;
+        let st = |i: usize| {
+            let (e, ed) = (self.b9[i] * q, self.b9[i] * v);
+            self.forces.bearings[i]
+                .law
+                .evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let s = [st(0), st(1)];
+        self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
+        s
+    }
+
+    /// The nine equations of the module doc at the point, the films' states given.
+    fn residual_with(
+        &self,
+        at: &Point,
+        omega: f64,
+        st: &[BearingState; 2],
+        out: &mut DVector<f64>,
+    ) -> Result<(), String> {
+        let q8 = V8::from_column_slice(&at.q.as_slice()[..SLOT]);
+        let v8 = V8::from_column_slice(&at.v.as_slice()[..SLOT]);
+        let a8 = V8::from_column_slice(&at.a.as_slice()[..SLOT]);
+        let fm = self.magnetic_residual(&at.q, at.theta)?;
+        let lat = self.m8 * a8 + self.g8 * v8 * omega + self.k8 * q8;
+        let mut f = V9::zeros();
+        for (b, s) in self.b9.iter().zip(st) {
+            f += b.transpose() * Vector2::new(s.force[0], s.force[1]);
+        }
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        for i in 0..SLOT {
+            out[i] = lat[i] - f[i] - if i < 4 { fm[i] } else { 0.0 };
+        }
+        out[0] -= mr * (omega * omega * cs + at.a[SLOT] * sn);
+        out[1] -= mr * (omega * omega * sn - at.a[SLOT] * cs);
+        out[SLOT] = self.p.polar_inertia() * at.a[SLOT] + mr * (-sn * at.a[0] + cs * at.a[1]) - self.inputs.t_hyd
+            + self.electrical_torque(&at.q, &at.v);
+        Ok(())
+    }
+
+    /// c_a M + c_v C + c_q K of the module doc at the point, factorised (the films' states
+    /// given; their ∂F/∂Ω by a central difference of the laws).
+    fn factorise_with(
+        &mut self,
+        at: &Point,
+        co: &Coefficients,
+        omega: f64,
+        q: &V9,
+        v: &V9,
+        st: &[BearingState; 2],
+    ) -> Result<(), String> {
+        let mr = self.p.unbalance_mass * self.p.unbalance_radius;
+        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
+        let mut m = M9::zeros();
+        let mut c = M9::zeros();
+        let mut k = M9::zeros();
+        m.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&self.m8);
+        c.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&(self.g8 * omega));
+        k.fixed_view_mut::<SLOT, SLOT>(0, 0).copy_from(&self.k8);
+        m[(SLOT, SLOT)] = self.p.polar_inertia();
+        m[(0, SLOT)] = -mr * sn;
+        m[(SLOT, 0)] = -mr * sn;
+        m[(1, SLOT)] = mr * cs;
+        m[(SLOT, 1)] = mr * cs;
+        let gv = self.g8 * v.fixed_rows::<SLOT>(0);
+        for i in 0..SLOT {
+            c[(i, SLOT)] = gv[i];
+        }
+        c[(0, SLOT)] -= 2.0 * mr * omega * cs;
+        c[(1, SLOT)] -= 2.0 * mr * omega * sn;
+        if self.inputs.breaker {
+            let law = self.law();
+            c[(SLOT, SLOT)] = law.damping;
+            k[(SLOT, SLOT)] = law.stiffness(wrap_lead(at.q[SLOT], law.pole_pairs));
+        }
+        let dw = 1e-6 * omega.abs().max(1.0);
+        for (b, s) in self.b9.iter().zip(st) {
+            k -= b.transpose() * s.dfde * b;
+            c -= b.transpose() * s.dfdv * b;
+        }
+        for (i, b) in self.b9.iter().enumerate() {
+            let (e, ed) = (b * q, b * v);
+            let law = &self.forces.bearings[i].law;
+            let fp = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega + dw).force;
+            let fm = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega - dw).force;
+            let d = b.transpose() * Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
+            for r in 0..SLOT {
+                c[(r, SLOT)] -= d[r];
+            }
+        }
+        let lu = (m * co.a + c * co.v + k * co.q).lu();
+        if !lu.is_invertible() {
+            return Err("integration failed: effective matrix is singular".into());
+        }
+        self.lu = Some(lu);
+        Ok(())
+    }
 }
 
 impl Dynamics for RigidTiltingPadSim {
-    fn reference_speed(&self) -> f64 {
-        self.p.speed(self.inputs.f_grid)
+    fn rotor_slot(&self) -> Option<usize> {
+        Some(SLOT)
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v) − (Q_mag − e²K_m q), at the
-    /// point's speed.
+    fn reference_speed(&self) -> f64 {
+        self.field_speed()
+    }
+
+    /// The nine equations of the module doc at the point.
     fn residual(&mut self, at: &Point) -> Result<DVector<f64>, String> {
         let mut out = DVector::zeros(NDOF);
         self.residual_into(at, &mut out)?;
@@ -287,31 +459,22 @@ impl Dynamics for RigidTiltingPadSim {
     }
 
     fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
-        let (q, v) = (
-            V8::from_column_slice(at.q.as_slice()),
-            V8::from_column_slice(at.v.as_slice()),
-        );
-        let st = self.bearings(&q, &v, at.omega_ref);
-        self.residual_with(at, &st, out)
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.residual_with(at, omega, &st, out)
     }
 
     fn factorise(&mut self, at: &Point, co: &Coefficients) -> Result<(), String> {
-        let (q, v) = (
-            V8::from_column_slice(at.q.as_slice()),
-            V8::from_column_slice(at.v.as_slice()),
-        );
-        let st = self.bearings(&q, &v, at.omega_ref);
-        self.factorise_with(at, co, &st)
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.factorise_with(at, co, omega, &q, &v, &st)
     }
 
     fn factorise_residual(&mut self, at: &Point, co: &Coefficients, out: &mut DVector<f64>) -> Result<(), String> {
-        let (q, v) = (
-            V8::from_column_slice(at.q.as_slice()),
-            V8::from_column_slice(at.v.as_slice()),
-        );
-        let st = self.bearings(&q, &v, at.omega_ref);
-        self.factorise_with(at, co, &st)?;
-        self.residual_with(at, &st, out)
+        let (omega, q, v) = self.kinematics(at);
+        let st = self.bearing_states(&q, &v, omega);
+        self.factorise_with(at, co, omega, &q, &v, &st)?;
+        self.residual_with(at, omega, &st, out)
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
@@ -322,7 +485,7 @@ impl Dynamics for RigidTiltingPadSim {
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
         let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
-        let mut x = V8::from_column_slice(r.as_slice());
+        let mut x = V9::from_column_slice(r.as_slice());
         if !lu.solve_mut(&mut x) {
             return Err("integration failed: effective matrix is singular".into());
         }
@@ -330,11 +493,12 @@ impl Dynamics for RigidTiltingPadSim {
         Ok(())
     }
 
-    /// The speed (imposed: ω = 4π f_grid/n) against itself: the bearings' tangent scales
-    /// with it.
-    fn drift(&self, _q: &DVector<f64>, _v: &DVector<f64>) -> Option<(f64, f64)> {
-        let w = self.reference_speed();
-        Some((w, w.abs()))
+    /// The rotor speed Ω = ω_s + ψ̇ against the larger of |Ω| and the field speed (the
+    /// gyroscopic, unbalance and film terms of the tangent follow it).
+    fn drift(&self, _q: &DVector<f64>, v: &DVector<f64>) -> Option<(f64, f64)> {
+        let ws = self.field_speed();
+        let omega = ws + v[SLOT];
+        Some((omega, omega.abs().max(ws)))
     }
 
     /// The journals inside the bearing maps at every evaluation of the sub-step, the air gap
@@ -347,7 +511,7 @@ impl Dynamics for RigidTiltingPadSim {
                 "journal eccentricity ratio {eps:.4} beyond the bearing coefficient map ({lim:.4})"
             ));
         }
-        let q4 = Vector4::new(s.x.q[0], s.x.q[1], s.x.q[2], s.x.q[3]);
+        let q4 = v4(&s.x.q);
         if self.mag.may_touch(&q4) {
             let (gap, at) = self.mag.min_gap(&q4, s.theta);
             if gap <= 0.0 {
@@ -366,9 +530,10 @@ impl Integrated for RigidTiltingPadSim {
         &mut self.int
     }
 
-    /// `solver.max_step`, and 480 sub-steps per revolution.
+    /// `solver.max_step`, and 480 sub-steps per revolution at the larger of the field and the
+    /// rotor speed.
     fn max_substep(&self) -> f64 {
-        let omega = self.p.speed(self.inputs.f_grid);
+        let omega = self.field_speed().max(self.omega().abs());
         let rev = if omega > 0.0 {
             2.0 * std::f64::consts::PI / omega / STEPS_PER_REVOLUTION
         } else {
@@ -387,12 +552,37 @@ impl MachineSim for RigidTiltingPadSim {
         super::rigid::check_inputs(inputs)?;
         self.set_inputs(inputs);
         self.int.state = State::zeros(NDOF, 0);
-        let omega = self.p.speed(inputs.f_grid);
-        self.check_support(omega, inputs.excitation)?;
-        self.set_acceleration()?;
+        self.int.stepper.invalidate();
+        let omega_s = self.field_speed();
+        let law = self.law();
+        let synchronous = inputs.breaker && law.k_s != 0.0;
+        let omega0 = if inputs.breaker {
+            omega_s
+        } else {
+            self.settings.init_speed
+        };
+        self.int.state.x.v[SLOT] = omega0 - omega_s;
+        self.check_support(omega0, inputs.excitation)?;
         let mut notices = Vec::new();
-        if self.settings.steady_start && omega > 0.0 {
-            let t_pre = super::rig::PREROLL_REVOLUTIONS * 2.0 * std::f64::consts::PI / omega;
+        let mut steady = inputs.t_hyd == 0.0;
+        if synchronous {
+            match law.lead_for_torque(inputs.t_hyd) {
+                Ok(psi) => {
+                    self.int.state.x.q[SLOT] = psi;
+                    steady = true;
+                }
+                Err(e) => {
+                    steady = false;
+                    notices.push(Notice {
+                        warning: true,
+                        text: format!("no synchronous operating point ({e}); starting at rest"),
+                    })
+                }
+            }
+        }
+        self.set_acceleration()?;
+        if self.settings.steady_start && steady && omega0 > 0.0 {
+            let t_pre = super::rig::PREROLL_REVOLUTIONS * 2.0 * std::f64::consts::PI / omega0;
             self.check_step(t_pre).map_err(|e| {
                 SimError::Input(format!(
                     "the start's pre-roll of {} revolutions: {e}",
@@ -407,6 +597,14 @@ impl MachineSim for RigidTiltingPadSim {
                     super::rig::PREROLL_REVOLUTIONS
                 ),
             });
+        } else if self.settings.steady_start && !steady {
+            notices.push(Notice {
+                warning: true,
+                text: format!(
+                    "T_hyd = {:.4e} N m has no steady operating point without synchronising torque (breaker open, excitation or magnetic.k_tangential zero): starting at rest, accelerating",
+                    inputs.t_hyd
+                ),
+            });
         }
         self.int.state.t = t0;
         let o = self.outputs();
@@ -418,22 +616,27 @@ impl MachineSim for RigidTiltingPadSim {
     fn step_with_rates(&mut self, h: f64, inputs: &Inputs, _rates: &InputRates) -> Result<(), SimError> {
         super::rigid::check_inputs(inputs)?;
         let old = self.inputs;
+        if inputs.f_grid != old.f_grid {
+            // Ω is continuous: the slip takes the change of the field speed
+            self.int.state.x.v[SLOT] += self.p.speed(old.f_grid) - self.p.speed(inputs.f_grid);
+        }
         // the matrices are rebuilt only when the inputs change (a step allocates nothing)
         let changed = *inputs != old;
         if changed {
             self.set_inputs(inputs);
         }
         if let Err(e) = self.check_step(h) {
+            self.int.state.x.v[SLOT] += self.p.speed(inputs.f_grid) - self.p.speed(old.f_grid);
             if changed {
                 self.set_inputs(&old);
             }
             return Err(e);
         }
-        if changed {
-            if inputs.excitation != old.excitation {
-                // the magnetic stiffness of the tangent changes
-                self.int.stepper.invalidate();
-            }
+        if inputs.excitation != old.excitation || inputs.breaker != old.breaker {
+            // the tangent's magnetic stiffness and torque-law terms change
+            self.int.stepper.invalidate();
+        }
+        if inputs.excitation != old.excitation || inputs.breaker != old.breaker || inputs.t_hyd != old.t_hyd {
             self.set_acceleration()?;
         }
         self.advance(h)
@@ -448,22 +651,29 @@ impl MachineSim for RigidTiltingPadSim {
             self.forces.pad_forces(i, &self.int.state.x.q, out);
             return;
         }
-        let q = &self.int.state.x.q;
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
+        let q4 = v4(&self.int.state.x.q);
         super::arrays::rigid_array(which, &self.mag, &q4, self.int.state.theta, self.inputs.excitation, out);
     }
 
     fn outputs(&self) -> Outputs {
-        let q = &self.int.state.x.q;
-        let q4 = Vector4::new(q[0], q[1], q[2], q[3]);
+        let s = &self.int.state.x;
+        let q = &s.q;
+        let q4 = v4(q);
         let e2 = self.inputs.excitation * self.inputs.excitation;
         let fm = self
             .mag
             .force(&q4, self.int.state.theta, self.inputs.excitation)
             .unwrap_or_else(|_| self.p.magnetic_stiffness() * q4 * e2);
         let (gap_min, dir) = self.mag.min_gap(&q4, self.int.state.theta);
-        let sa = self.forces.state(0, &self.int.state.x.q, &self.int.state.x.v);
-        let sb = self.forces.state(1, &self.int.state.x.q, &self.int.state.x.v);
+        let omega = self.omega();
+        let film = |i: usize| {
+            let b = &self.forces.bearings[i];
+            let (e, ed) = (&b.b * &s.q, &b.b * &s.v);
+            b.law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let (sa, sb) = (film(0), film(1));
+        let t_el = self.electrical_torque(&s.q, &s.v);
+        let pp = self.p.pole_count as f64 / 2.0;
         // film forces act on the journals; through the massless shaft they are the bearing
         // reactions on the rotor (journal inertia aside)
         Outputs {
@@ -471,14 +681,17 @@ impl MachineSim for RigidTiltingPadSim {
             shaft_y: q[1],
             shaft_theta_x: q[2],
             shaft_theta_y: q[3],
-            speed: self.p.speed(self.inputs.f_grid),
+            speed: omega,
             angle: self.int.state.theta,
+            load_angle: pp * wrap_lead(q[SLOT], pp),
             bearing_fx: sa.force[0] + sb.force[0],
             bearing_fy: sa.force[1] + sb.force[1],
             ump_fx: fm[0],
             ump_fy: fm[1],
             airgap_min: gap_min,
             airgap_min_angle: dir,
+            t_el,
+            p_el: t_el * omega,
             bearing_upper_fx: sa.force[0],
             bearing_upper_fy: sa.force[1],
             bearing_upper_eccentricity: sa.eps,
@@ -517,5 +730,58 @@ impl MachineSim for RigidTiltingPadSim {
 
     fn laws_fingerprint(&self) -> u64 {
         super::bearings_fingerprint(self.forces.bearings.iter().map(|b| &*b.law))
+    }
+
+    fn equations(&mut self) -> &mut dyn super::equations::Equations {
+        self
+    }
+}
+
+impl super::equations::Equations for RigidTiltingPadSim {
+    fn state_now(&self) -> &State {
+        &self.int.state
+    }
+
+    fn replace_state(&mut self, s: State) -> Result<(), SimError> {
+        super::equations::replace_integrated(self, s)
+    }
+
+    fn inputs_now(&self) -> Inputs {
+        self.inputs
+    }
+
+    fn unknowns(&self) -> super::equations::Unknowns {
+        super::rigid::rigid_unknowns(&self.p, true, SLOT, self.journal_clearance())
+    }
+
+    fn layout(&self) -> super::equations::Layout<'_> {
+        super::equations::Layout::Rigid {
+            p: &self.p,
+            journals: true,
+            slot: Some(SLOT),
+        }
+    }
+
+    fn speed_source(&self) -> super::equations::SpeedSource {
+        super::equations::SpeedSource::Grid {
+            poles: self.p.pole_count,
+        }
+    }
+
+    fn bearing_clearances(&self) -> [f64; 2] {
+        let w = self.field_speed();
+        [0, 1].map(|i| super::equations::clearance_of(self.forces.bearings[i].law.as_ref(), w))
+    }
+}
+
+impl RigidTiltingPadSim {
+    /// The smaller radial clearance of the two bearings [m] (the air gap when a law has no
+    /// clearance).
+    fn journal_clearance(&self) -> f64 {
+        use super::equations::Equations;
+        self.bearing_clearances()
+            .into_iter()
+            .map(|c| if c > 0.0 { c } else { self.p.air_gap() })
+            .fold(f64::INFINITY, f64::min)
     }
 }

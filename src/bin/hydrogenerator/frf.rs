@@ -116,6 +116,7 @@ fn frf_figure(machine: &str, a: &Args, dir: LoadDirection, omega: f64, names: &[
 pub fn run(a: &Args) -> Result<(), String> {
     let mut r = a.m.resolve()?;
     a.speed.apply(&a.m, &mut r)?;
+    crate::linearised::linear_matrices_guard(&r, "frf")?;
     if r.machine.model != ModelKind::FlexibleRim {
         return Err(format!(
             "frf: only for the flexible_rim model (machine '{}' is {})",

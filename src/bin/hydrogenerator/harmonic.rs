@@ -33,6 +33,7 @@ fn cjson(z: &Complex64) -> serde_json::Value {
 pub fn run(a: &Args) -> Result<(), String> {
     let mut r = a.m.resolve()?;
     a.speed.apply(&a.m, &mut r)?;
+    crate::linearised::linear_matrices_guard(&r, "harmonic")?;
     match r.machine.model {
         ModelKind::Rigid4Dof => {
             let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;

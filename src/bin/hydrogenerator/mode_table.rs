@@ -4,6 +4,7 @@
 //! coordinates are fixed).
 
 use crate::common::num;
+use hydrogenerator::analysis::modal::Mode;
 use hydrogenerator::analysis::rigid4dof::ClassifiedMode;
 use hydrogenerator::analysis::rim_modes::RimMode;
 
@@ -21,6 +22,7 @@ pub fn header() -> Vec<String> {
         "fixed_frame_frequency_hz [Hz]",
         "unstable",
         "overdamped",
+        "neutral",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -42,6 +44,7 @@ pub fn rim_rows(ms: &[RimMode]) -> Vec<Vec<String>> {
                 num(m.fixed_frame_frequency_hz),
                 m.unstable.to_string(),
                 m.overdamped.to_string(),
+                (m.damping_ratio.abs() <= 1e-9).to_string(),
             ]
         })
         .collect()
@@ -62,6 +65,7 @@ pub fn rigid_rows(ms: &[ClassifiedMode]) -> Vec<Vec<String>> {
                 num(m.mode.frequency_hz),
                 m.mode.unstable.to_string(),
                 m.mode.overdamped.to_string(),
+                (m.mode.damping_ratio.abs() <= 1e-9).to_string(),
             ]
         })
         .collect()
@@ -76,6 +80,79 @@ pub fn rigid_json(ms: &[ClassifiedMode]) -> serde_json::Value {
                 v["wave_number"] = serde_json::json!(1);
                 v["direction"] = serde_json::json!(m.whirl);
                 v["fixed_frame_frequency_hz"] = serde_json::json!(m.mode.frequency_hz);
+                v
+            })
+            .collect(),
+    )
+}
+
+/// Wave number of a linearised machine's mode: the rim's, else 1 for a whirl of the shaft line
+/// (translation, tilt, journals, housings) and 0 for the rotor lead (a uniform twist, as the
+/// rim's hub twist).
+pub fn wave_number(m: &Mode) -> usize {
+    m.wave_number.unwrap_or(match m.kind.as_str() {
+        "electromechanical" | "rigid_body" => 0,
+        _ => 1,
+    })
+}
+
+/// The note of the text table.
+pub fn note(m: &Mode) -> &'static str {
+    if m.unstable {
+        "UNSTABLE"
+    } else if m.kind == "rigid_body" {
+        "rigid body (numerically zero eigenvalue)"
+    } else if m.neutral {
+        "neutral (undamped)"
+    } else if m.overdamped {
+        "overdamped (real eigenvalue)"
+    } else {
+        ""
+    }
+}
+
+/// CSV rows of the linearised machine's modes (every model; `direction` is the whirl seen
+/// from the stator).
+pub fn rows(ms: &[Mode]) -> Vec<Vec<String>> {
+    ms.iter()
+        .map(|m| {
+            vec![
+                num(m.frequency_hz),
+                num(m.natural_frequency_hz),
+                num(m.damping_ratio),
+                num(m.eigenvalue_re),
+                num(m.eigenvalue_im),
+                m.kind.clone(),
+                wave_number(m).to_string(),
+                m.whirl.clone(),
+                num(m.fixed_frame_frequency_hz),
+                m.unstable.to_string(),
+                m.overdamped.to_string(),
+                m.neutral.to_string(),
+            ]
+        })
+        .collect()
+}
+
+/// The linearised machine's modes as JSON with the same keys on every model: `direction`
+/// (= `whirl`, seen from the stator) and `wave_number` ([`wave_number`]) added.
+pub fn json(ms: &[Mode]) -> serde_json::Value {
+    serde_json::Value::Array(
+        ms.iter()
+            .map(|m| {
+                let mut v = serde_json::to_value(m).unwrap_or_default();
+                v["direction"] = serde_json::json!(m.whirl);
+                v["wave_number"] = serde_json::json!(wave_number(m));
+                if m.field_shape.is_some() {
+                    // the flexible rim: the hub's (translation and twist) share of the kinetic energy
+                    let hub: f64 = m
+                        .energy_shares
+                        .iter()
+                        .filter(|(n, _)| n == "hub" || n == "lead")
+                        .map(|(_, v)| v)
+                        .sum();
+                    v["hub_fraction"] = serde_json::json!(hub);
+                }
                 v
             })
             .collect(),

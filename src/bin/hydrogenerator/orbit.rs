@@ -1,5 +1,7 @@
 //! `hydrogenerator orbit`: steady unbalance response from the harmonic solution (rigid 4-DOF)
-//! or the periodic solution on the rotating axes (flexible rim, `analysis::rim_orbit`).
+//! or the periodic solution on the rotating axes (flexible rim, `analysis::rim_orbit`); on
+//! tilting-pad bearings the harmonic balance of the time-domain equations
+//! (`analysis::periodic`).
 
 use crate::common::{num, print_csv, print_json, MachineArgs, Resolved, SpeedArgs};
 use crate::pictures::{len_note, rigid_airgap, rim_airgap, speed_note};
@@ -30,6 +32,10 @@ pub struct Args {
     /// smallest gap to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub airgap_plot: Option<std::path::PathBuf>,
+    /// Harmonics of the rotation in the periodic orbit of a machine on tilting-pad bearings
+    /// (harmonic balance of the time-domain equations).
+    #[arg(long, default_value_t = 8)]
+    pub harmonics: usize,
 }
 
 /// The radial clearances of the machine's tilting-pad guide bearings (none for linear ones).
@@ -67,6 +73,13 @@ fn ellipse(x: Complex64, y: Complex64, n: usize) -> Vec<(f64, f64)> {
 pub fn run(a: &Args) -> Result<(), String> {
     let mut r = a.m.resolve()?;
     a.speed.apply(&a.m, &mut r)?;
+    crate::linearised::warn_unused(&r, &a.m.sets);
+    let tilting_pads =
+        r.machine.model == ModelKind::TiltingPadRig || r.values.0.get("bearing.model").copied().unwrap_or(0.0) != 0.0;
+    if tilting_pads {
+        // the films' forces are nonlinear: the harmonic balance of the time-domain equations
+        return crate::linearised::orbit(&r, &a.m, a.harmonics, a.points, a.airgap_plot.as_deref());
+    }
     match r.machine.model {
         ModelKind::FlexibleRim => {
             use hydrogenerator::analysis::rim_orbit::{periodic_system, rim_orbit};
@@ -149,9 +162,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             }
             Ok(())
         }
-        ModelKind::TiltingPadRig => {
-            Err("not available for the tilting-pad rig (nonlinear bearings): use `simulate`".into())
-        }
+        ModelKind::TiltingPadRig => crate::linearised::orbit(&r, &a.m, a.harmonics, a.points, a.airgap_plot.as_deref()),
         ModelKind::Rigid4Dof => {
             let p = Rigid4DofParams::from_values(&r.values).map_err(|e| e.to_string())?;
             let omega = p.speed(r.inputs.f_grid);

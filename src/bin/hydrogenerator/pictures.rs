@@ -4,7 +4,7 @@
 use crate::plot::airgap::{AirGap, GapPole, PoleLayer};
 use crate::plot::mode_shape::{ModeShapes, Panel, Part};
 use crate::plot::orbit::fmt_len;
-use hydrogenerator::analysis::rigid4dof::ClassifiedMode;
+use hydrogenerator::analysis::modal::Mode;
 use hydrogenerator::analysis::rim_modes::RimMode;
 use hydrogenerator::magnetics::shapes::Edge;
 use hydrogenerator::mechanics::rigid4dof::magnetic::RigidMagnetics;
@@ -255,16 +255,43 @@ pub fn rim_mode_shapes_at(title: String, model: &RimModel, modes: &[RimMode], co
     }
 }
 
-/// Panels of the rigid rotor's modes: the whirl orbits of the rotor axis at the upper and the
-/// lower pole edge over one period (equal in a translation, opposed in a tilt), scaled to the
-/// largest, with the axis at phase 0 joining them.
-pub fn rigid_mode_shapes(title: String, p: &Rigid4DofParams, modes: &[ClassifiedMode]) -> ModeShapes {
-    let h = p.pole_height;
+/// Two levels of the rotor axis at which a rigid rotor's whirl is drawn: their names (e.g.
+/// "upper pole edge") and heights ξ [m] along the axis from the rotor's reference point.
+pub struct AxisLevels {
+    pub upper: (String, f64),
+    pub lower: (String, f64),
+}
+
+impl AxisLevels {
+    /// The upper and lower pole edges of the rigid 4-DOF machine.
+    pub fn pole_edges(p: &Rigid4DofParams) -> Self {
+        let h = p.pole_height;
+        AxisLevels {
+            upper: ("upper pole edge".into(), p.pole_offset + 0.5 * h),
+            lower: ("lower pole edge".into(), p.pole_offset - 0.5 * h),
+        }
+    }
+}
+
+/// Panels of a rigid rotor's modes (the linearised machine's modes, rotor DOFs x, y, θx, θy
+/// first): the whirl orbits of the rotor axis at two levels over one period (equal in a
+/// translation, opposed in a tilt), scaled to the largest, with the axis at phase 0 joining
+/// them. Only the rotor's modes (`translation`, `tilt`) are drawn, not real ones: the rotor
+/// hardly moves in a journal, housing or electromechanical mode; at most `count` panels.
+pub fn rigid_mode_shapes(title: String, levels: &AxisLevels, modes: &[Mode], count: usize) -> ModeShapes {
     let mut panels = Vec::new();
-    for (k, m) in modes.iter().enumerate().filter(|(_, m)| !m.mode.overdamped) {
-        let s = &m.mode.shape;
+    for (k, m) in modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| !m.overdamped && (m.kind == "translation" || m.kind == "tilt"))
+        .take(count)
+    {
+        let s = &m.shape;
+        if s.len() < 4 {
+            continue;
+        }
         let edge = |xi: f64| (s[0] + s[3] * xi, s[1] - s[2] * xi);
-        let (up, lo) = (edge(p.pole_offset + 0.5 * h), edge(p.pole_offset - 0.5 * h));
+        let (up, lo) = (edge(levels.upper.1), edge(levels.lower.1));
         let scale = [up.0, up.1, lo.0, lo.1].iter().map(|z| z.norm()).fold(0.0f64, f64::max);
         if scale == 0.0 {
             continue;
@@ -281,12 +308,7 @@ pub fn rigid_mode_shapes(title: String, p: &Rigid4DofParams, modes: &[Classified
         let axis = vec![[ou[0], ol[0]]];
         panels.push(Panel {
             title: vec![
-                format!(
-                    "#{}  {:.3} Hz, ζ {:.4}",
-                    k + 1,
-                    m.mode.frequency_hz,
-                    m.mode.damping_ratio
-                ),
+                format!("#{}  {:.3} Hz, ζ {:.4}", k + 1, m.frequency_hz, m.damping_ratio),
                 format!("{}, whirl {}", m.kind, m.whirl),
             ],
             parts: vec![
@@ -307,14 +329,17 @@ pub fn rigid_mode_shapes(title: String, p: &Rigid4DofParams, modes: &[Classified
         y_range: (-1.15, 1.15),
         axes: None,
         keys: vec![
-            (2, 2, false, "upper pole edge".into()),
-            (3, 2, true, "lower pole edge".into()),
+            (2, 2, false, levels.upper.0.clone()),
+            (3, 2, true, levels.lower.0.clone()),
             (0, 1, false, "axis at phase 0 (dots)".into()),
         ],
         notes: vec![
             "whirl of the rotor axis seen".into(),
             "from above, stator frame,".into(),
             "scaled to the largest orbit".into(),
+            "rotor modes (translation, tilt);".into(),
+            "journal, housing, swing modes in".into(),
+            "the table".into(),
         ],
         columns: 4,
     }
