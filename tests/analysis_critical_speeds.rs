@@ -46,7 +46,11 @@ fn independent_crossings(p: &Rigid4DofParams, excitation: f64, k: f64, to: f64) 
 #[test]
 fn critical_speeds_of_the_rigid_machine_match_an_independent_eigen_solution() {
     let m = Machine::load("krangfors_g2", None).unwrap();
-    let v = m.resolved_values();
+    let mut v = m.resolved_values();
+    // the independent eigen-solution carries Paper B's tangential law (electrical.model =
+    // paper_b); the salient-pole model's electromechanical mode is checked against its own
+    // linearisation in tests/electrical.rs and tests/plant_fmus.rs
+    v.0.insert("electrical.model".into(), 0.0);
     let inputs = Inputs::default();
     let mut prep = Prepared::new(&m, &v, &inputs).unwrap();
     let speeds: Vec<f64> = (0..=80).map(|i| 5.0 * i as f64).collect();
