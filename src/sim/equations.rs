@@ -41,14 +41,18 @@ pub fn electrical_states(salient_pole: bool) -> Vec<Unknown> {
     if !salient_pole {
         return Vec::new();
     }
-    ["electrical.E_q_transient", "electrical.psi_kd", "electrical.psi_q_subtransient"]
-        .iter()
-        .map(|n| Unknown {
-            name: (*n).to_string(),
-            unit: "1",
-            scale: 1.0,
-        })
-        .collect()
+    [
+        "electrical.E_q_transient",
+        "electrical.psi_kd",
+        "electrical.psi_q_subtransient",
+    ]
+    .iter()
+    .map(|n| Unknown {
+        name: (*n).to_string(),
+        unit: "1",
+        scale: 1.0,
+    })
+    .collect()
 }
 
 /// Where the rotor speed comes from.
