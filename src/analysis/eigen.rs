@@ -8,6 +8,9 @@
 //! NaN and never finish: `modes` on a rim without plates, pole masses and bearing once ran
 //! for minutes). So the matrix is refused, with the reason, when it is not finite or larger
 //! than [`limits::EIGEN_MAX_DIMENSION`], and a failure of faer is an error, never a hang.
+//! Decoupled diagonal blocks are solved separately: faer 0.24's aggressive early deflation
+//! looped (in `schur_swap`) on the 321-row matrix of the rim at standstill with the stator open,
+//! whose three field-circuit states are decoupled from the mechanics; each block alone solves.
 //!
 //! # Labels
 //! For λ = σ + iω_d: natural frequency |λ|/2π, damped frequency ω_d/2π, damping ratio
@@ -70,17 +73,29 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, AnalysisError> {
             vectors: DMatrix::zeros(0, 0),
         });
     }
-    let fa = faer::Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
-    let evd = fa
-        .eigen()
-        .map_err(|e| AnalysisError::Eigen(format!("the eigenvalue solver did not converge ({e:?})")))?;
-    let s = evd.S().column_vector();
-    let u = evd.U();
-    let values: Vec<Complex64> = (0..n).map(|i| Complex64::new(s[i].re, s[i].im)).collect();
-    let mut vectors = DMatrix::from_fn(n, n, |i, j| {
-        let z = u[(i, j)];
-        Complex64::new(z.re, z.im)
-    });
+    // Decoupled blocks (e.g. the field circuit of an open stator) are solved one by one: the
+    // spectrum of a block-diagonal matrix is the union of the blocks', and faer's deflation was
+    // seen to loop on a 321-row rim matrix with a decoupled 3-row block that it solves alone.
+    let blocks = decoupled_blocks(a);
+    let mut values = Vec::with_capacity(n);
+    let mut vectors = DMatrix::from_element(n, n, Complex64::new(0.0, 0.0));
+    for idx in &blocks {
+        let m = idx.len();
+        let fa = faer::Mat::<f64>::from_fn(m, m, |i, j| a[(idx[i], idx[j])]);
+        let evd = fa
+            .eigen()
+            .map_err(|e| AnalysisError::Eigen(format!("the eigenvalue solver did not converge ({e:?})")))?;
+        let s = evd.S().column_vector();
+        let u = evd.U();
+        for k in 0..m {
+            let col = values.len();
+            values.push(Complex64::new(s[k].re, s[k].im));
+            for (r, &row) in idx.iter().enumerate() {
+                let z = u[(r, k)];
+                vectors[(row, col)] = Complex64::new(z.re, z.im);
+            }
+        }
+    }
     if values.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
         return Err(AnalysisError::Eigen(
             "the eigenvalue solver returned non-finite eigenvalues".into(),
@@ -93,6 +108,42 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, AnalysisError> {
         }
     }
     Ok(Eigen { values, vectors })
+}
+
+/// The index sets of the diagonal blocks of `a` (connected components of the graph whose
+/// edges are the nonzero entries, in order of their smallest index; one block when `a` is
+/// coupled throughout). Bounded: one pass over the entries and a union-find.
+fn decoupled_blocks(a: &DMatrix<f64>) -> Vec<Vec<usize>> {
+    let n = a.nrows();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for j in 0..n {
+        for i in 0..n {
+            if i != j && a[(i, j)] != 0.0 {
+                let (ri, rj) = (root(&mut parent, i), root(&mut parent, j));
+                if ri != rj {
+                    parent[ri.max(rj)] = ri.min(rj);
+                }
+            }
+        }
+    }
+    let mut blocks: Vec<Vec<usize>> = Vec::new();
+    let mut slot = vec![usize::MAX; n];
+    for i in 0..n {
+        let r = root(&mut parent, i);
+        if slot[r] == usize::MAX {
+            slot[r] = blocks.len();
+            blocks.push(Vec::new());
+        }
+        blocks[slot[r]].push(i);
+    }
+    blocks
 }
 
 /// How an eigenvalue is labelled (module doc).
@@ -120,6 +171,35 @@ pub fn character(lambda: Complex64, scale: f64) -> Character {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A block-diagonal matrix (a coupled 3 × 3 block, a decoupled 2 × 2 block, an isolated
+    /// state) is solved block by block: A v = λ v for every pair, the blocks' eigenvalues.
+    #[test]
+    fn decoupled_blocks_are_solved_one_by_one() {
+        let mut a = DMatrix::<f64>::zeros(6, 6);
+        // block {0, 2, 4}: a damped oscillator and a coupled decay
+        a[(0, 2)] = 1.0;
+        a[(2, 0)] = -4.0;
+        a[(2, 2)] = -0.1;
+        a[(4, 0)] = 0.3;
+        a[(4, 4)] = -2.0;
+        // block {1, 3}: the field circuit of an open stator
+        a[(1, 1)] = -1.05;
+        a[(1, 3)] = 0.85;
+        a[(3, 1)] = 20.0;
+        a[(3, 3)] = -20.0;
+        // isolated state 5
+        a[(5, 5)] = -10.0;
+        assert_eq!(decoupled_blocks(&a), vec![vec![0, 2, 4], vec![1, 3], vec![5]]);
+        let e = eigen(&a).unwrap();
+        assert_eq!(e.values.len(), 6);
+        let ac = a.map(|x| Complex64::new(x, 0.0));
+        for (k, l) in e.values.iter().enumerate() {
+            let v = e.vectors.column(k);
+            assert!((&ac * v - v * *l).norm() < 1e-12, "pair {k}: {l}");
+        }
+        assert!(e.values.iter().any(|l| (l.re + 10.0).abs() < 1e-12 && l.im == 0.0));
+    }
 
     #[test]
     fn non_finite_matrix_is_refused_not_hung() {
