@@ -56,7 +56,8 @@ def main() -> None:
     ax[1].set_xlabel("time [s]")
     ax[1].set_ylabel("force [kN]")
     ax[1].set_title("total guide-bearing reaction on the rotor")
-    ax[1].legend(loc="lower left", ncol=3, fontsize="small")
+    # below the axes: the curves fill the whole plot area, a legend inside would hide some
+    ax[1].legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, fontsize="small")
     ax[1].grid(True, alpha=0.3)
     fig.tight_layout()
     png = os.path.join(a.out, "demo.png")
