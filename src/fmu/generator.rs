@@ -169,23 +169,24 @@ impl GeneratorModel {
         inp
     }
 
-    /// Build the simulation from the current values: tilting-pad maps shared in the process,
-    /// read from `resources/bearing-maps` where precomputed (the shipped presets), else
-    /// computed with progress messages on `log`.
-    fn build(&self, log: &mut dyn LogSink) -> Result<Box<dyn MachineSim>, ModelError> {
-        let pv = self.param_values();
+    /// Build the simulation from the parameter values `pv` (this instance's
+    /// [`Self::param_values`]): tilting-pad maps shared in the process, read from
+    /// `resources/bearing-maps` where precomputed (the shipped presets), else computed with
+    /// progress messages on `log`.
+    fn build(&self, pv: &ParamValues, log: &mut dyn LogSink) -> Result<Box<dyn MachineSim>, ModelError> {
         let dir = self.resources.as_ref().map(|r| r.join("bearing-maps"));
         let mut sink = |m: &str| log.log(LogLevel::Info, "logEvents", m);
         let mut ctx = MapContext {
             dir: dir.as_deref(),
             log: &mut sink,
         };
-        sim::build_in(&self.machine, &pv, &mut ctx).map_err(init_err)
+        sim::build_in(&self.machine, pv, &mut ctx).map_err(init_err)
     }
 
     /// Build and initialise the simulation from the current values.
     fn build_sim(&mut self, log: &mut dyn LogSink) -> Result<(), ModelError> {
-        let mut s = self.build(log)?;
+        let pv = self.param_values();
+        let mut s = self.build(&pv, log)?;
         for n in s.initialize(self.start_time, &self.inputs()).map_err(init_err)? {
             log.log(
                 if n.warning { LogLevel::Warning } else { LogLevel::Info },
@@ -195,7 +196,7 @@ impl GeneratorModel {
         }
         self.outputs = s.outputs();
         self.sim = Some(s);
-        self.history = Extrapolator::new(Self::nominal_scales(&self.param_values()));
+        self.history = Extrapolator::new(Self::nominal_scales(&pv));
         self.derivatives = [None; CHANNELS];
         Ok(())
     }
@@ -532,6 +533,7 @@ impl FmuModel for GeneratorModel {
         // simulation is reused when it was built from them (no bearing maps rebuilt)
         next.sim = None;
         next.outputs = Outputs::default();
+        let pv = next.param_values();
         match (section(SECTION_SIM), section(SECTION_LAWS)) {
             (None, None) => {
                 if phase == Phase::Running {
@@ -544,10 +546,9 @@ impl FmuModel for GeneratorModel {
                 let mut r = Reader::new(laws);
                 let fingerprint = r.u64().map_err(bad)?;
                 r.finish().map_err(bad)?;
-                let pv = next.param_values();
                 let mut s = match &self.sim {
                     Some(s) if self.machine == next.machine && self.param_values() == pv => s.clone_box(),
-                    _ => next.build(&mut NoLog).map_err(|e| {
+                    _ => next.build(&pv, &mut NoLog).map_err(|e| {
                         ModelError::err(format!("serialized FMU state: its machine cannot be built: {e}"))
                     })?,
                 };
@@ -584,7 +585,7 @@ impl FmuModel for GeneratorModel {
         }
         // the inputs' extrapolation history and the master's derivatives for the next step
         let mut r = Reader::new(need(SECTION_INPUTS)?);
-        next.history = Extrapolator::new(Self::nominal_scales(&next.param_values()));
+        next.history = Extrapolator::new(Self::nominal_scales(&pv));
         next.history.load(&mut r).map_err(bad)?;
         for d in &mut next.derivatives {
             let set = r.bool().map_err(bad)?;
