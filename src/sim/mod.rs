@@ -171,6 +171,13 @@ impl Integration {
 /// while it advances the state.
 pub trait Integrated: Dynamics + Sized {
     fn integration(&mut self) -> &mut Integration;
+
+    /// [`Dynamics::admissible`] of the current state ([`MachineSim::check_state`] of every
+    /// integrated machine: a restored state is refused when the model is not valid there).
+    fn admissible_now(&mut self) -> Result<(), String> {
+        let s = self.integration().state.clone();
+        self.admissible(&s)
+    }
     /// Largest sub-step [s].
     fn max_substep(&self) -> f64;
 

@@ -650,6 +650,10 @@ impl MachineSim for RigidSim {
         self.int.state.t
     }
 
+    fn check_state(&mut self) -> Result<(), String> {
+        self.admissible_now()
+    }
+
     fn start_field(&self) -> f64 {
         self.elec.map_or(0.0, |e| e.machine.efd0)
     }

@@ -724,8 +724,7 @@ impl MachineSim for RigidTiltingPadSim {
     }
 
     fn check_state(&mut self) -> Result<(), String> {
-        let s = self.int.state.clone();
-        self.admissible(&s)
+        self.admissible_now()
     }
 
     fn laws_fingerprint(&self) -> u64 {

@@ -883,8 +883,7 @@ impl MachineSim for RimSim {
     }
 
     fn check_state(&mut self) -> Result<(), String> {
-        let s = self.int.state.clone();
-        self.admissible(&s)
+        self.admissible_now()
     }
 
     fn laws_fingerprint(&self) -> u64 {
