@@ -758,7 +758,9 @@ fn call(insts: &mut [Inst; 2], k: usize, op: &Op, foreign: *mut c_void) -> Resul
             let valid = t.is_finite()
                 && h.is_finite()
                 && *h > 0.0
-                && *dt == 0.0
+                // the point the FMU receives is its own time (an offset below the time's
+                // resolution, e.g. 1 s at t = 1e300, does not move it)
+                && t == me.time
                 // the sub-step bound: at most 1e5 sub-steps of the FMU's largest step
                 && *h < 1.0
                 && me.stop.is_none_or(|e| t + h <= e + 1e-9 * e.abs().max(*h).max(1e-3));
