@@ -180,7 +180,10 @@ fn presets(opts: &Opts) -> Value {
 }
 
 /// The flexible rim's cost per sub-step against the pole count (the prototype scaled: plates
-/// n/4, the same total magnetic stiffness and pull, the same unbalance force).
+/// n/4, the same total magnetic stiffness and pull, the same unbalance force; one ring element
+/// per pole, so that the DOFs are 3 + 3n — the automatic mesh would keep 52 elements below 52
+/// poles). Even counts only: the salient-pole electrical model needs pole pairs, so the sweep
+/// starts at 14, not 13.
 fn poles(opts: &Opts) -> Value {
     let machine = Machine::load("prototype", None).unwrap();
     let cap = machine
@@ -190,9 +193,9 @@ fn poles(opts: &Opts) -> Value {
         .find(|s| s.name == "pole.count")
         .map_or(200.0, |s| s.max);
     let counts: Vec<usize> = if opts.quick {
-        vec![13, 26]
+        vec![14, 26]
     } else {
-        vec![13, 26, 52, 104, 208, 416]
+        vec![14, 26, 52, 104, 208, 416]
     };
     let mut rows = Vec::new();
     for n in counts {
@@ -205,6 +208,7 @@ fn poles(opts: &Opts) -> Value {
         let w52 = 4.0 * std::f64::consts::PI * 50.0 / 52.0;
         let set = vec![
             ("pole.count", n as f64),
+            ("rim.elements_per_pole", 1.0),
             ("plates.count", (n / 4).max(3) as f64),
             ("probe_pole", 1.0),
             ("magnetic.k_radial", -1.67e7 * r),

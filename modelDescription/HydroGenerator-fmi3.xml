@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydroGenerator" instantiationToken="{11bec3ac-8d95-7016-1d8c-70ee9d491bbc}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HydroGenerator" instantiationToken="{ef69d864-b1a8-fe26-0d65-bdb70bfbc1d5}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -177,7 +177,7 @@
     <Float64 name="rotor.J_d" valueReference="48" description="Diametral moment of inertia J_d of the rotor about its centre (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="kg.m2" min="1e-6" max="10000000000.0" start="226380.0"/>
     <Float64 name="rotor.J_p" valueReference="49" description="Polar moment of inertia J_p of the rotor (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="kg.m2" min="0.0" max="10000000000.0" start="430000.0"/>
     <Float64 name="rotor.radius" valueReference="50" description="Rotor (pole face) radius (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="m" min="0.01" max="50.0" start="2.7625"/>
-    <UInt64 name="pole.count" valueReference="51" description="Number of poles n; mechanical speed = 4*pi*f_grid/n." causality="structuralParameter" variability="fixed" min="2" max="200" start="52"/>
+    <UInt64 name="pole.count" valueReference="51" description="Number of poles n; mechanical speed = 4*pi*f_grid/n." causality="structuralParameter" variability="fixed" min="2" max="416" start="52"/>
     <Float64 name="pole.ring_mass" valueReference="52" description="Total mass m_p of the pole ring (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="kg" min="0.0" max="100000000.0" start="0.0"/>
     <Float64 name="pole.offset" valueReference="53" description="Axial offset l of the pole-ring centre above the rotor centre (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="m" min="-10.0" max="10.0" start="0.0"/>
     <Float64 name="pole.height" valueReference="54" description="Axial height h of the poles (rigid 4-DOF model)." causality="parameter" variability="fixed" unit="m" min="0.001" max="20.0" start="1.18"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{05513faf-b9ab-6cdb-1079-1fc4d6914246}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{97f07718-5576-ec1b-7d14-0abbdb2f8d37}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -336,7 +336,7 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="pole.count" valueReference="0" description="Number of poles n; mechanical speed = 4*pi*f_grid/n." causality="parameter" variability="fixed">
-      <Integer min="2" max="200" start="52"/>
+      <Integer min="2" max="416" start="52"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="pole.ring_mass" valueReference="46" description="Total mass m_p of the pole ring (rigid 4-DOF model)." causality="parameter" variability="fixed">

@@ -8,10 +8,15 @@ use crate::params::ParamSpec;
 
 // ---- rotor and stator (rigid 4-DOF machine and flexible rim) ----
 
+/// Pole count, 2…416. Why 416: the benchmark's pole-count scaling (`make bench`) runs the
+/// flexible rim up to 416 poles (cost per sub-step linear in the poles); built machines stay far
+/// below (a 50 Hz generator with 416 poles would turn at 14.4 rpm; the slowest large units have
+/// ≈ 80–100 poles). Above ≈ 330 poles the rim's dense eigenanalyses exceed
+/// `limits::EIGEN_MAX_DIMENSION` and are refused with that reason; time-domain runs are not.
 pub const POLE_COUNT: ParamSpec = ParamSpec::integer(
     "pole.count",
     2,
-    200,
+    416,
     44,
     "Number of poles n; mechanical speed = 4*pi*f_grid/n.",
 );

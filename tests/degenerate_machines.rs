@@ -51,7 +51,7 @@ fn cases() -> Vec<(&'static str, Vec<(&'static str, V)>)> {
         ),
         ("prototype", vec![("pole.count", I(2))]),
         ("prototype", vec![("pole.count", I(4)), ("plates.count", I(4))]),
-        ("prototype", vec![("pole.count", I(200))]),
+        ("prototype", vec![("pole.count", I(416))]),
         ("prototype", vec![("magnetic.k_m", R(1e12))]),
         (
             "prototype",
@@ -61,7 +61,7 @@ fn cases() -> Vec<(&'static str, Vec<(&'static str, V)>)> {
         ("krangfors_g2", vec![("rotor.J_p", R(0.0))]),
         ("krangfors_g2", vec![("rotor.mass", R(1.0)), ("rotor.J_p", R(0.0))]),
         ("krangfors_g2", vec![("pole.count", I(2))]),
-        ("krangfors_g2", vec![("pole.count", I(200))]),
+        ("krangfors_g2", vec![("pole.count", I(416))]),
         ("krangfors_g2", vec![("magnetic.k_m", R(1e12))]),
         (
             "krangfors_g2",

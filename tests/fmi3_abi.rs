@@ -159,8 +159,8 @@ fn configuration_mode_rules() {
         assert_eq!(fmi3EnterConfigurationMode(f.c), FMI3_OK);
     }
     assert_eq!(f.set_poles(104), FMI3_OK);
-    // out of range (pole.count max 200) and unrepresentable values are refused
-    assert_eq!(f.set_poles(201), FMI3_ERROR);
+    // out of range (pole.count max 416) and unrepresentable values are refused
+    assert_eq!(f.set_poles(417), FMI3_ERROR);
     assert!(f.log.last().contains("outside its range"), "{}", f.log.last());
     assert_eq!(unsafe { fmi3Reset(f.c) }, FMI3_OK);
     unsafe { assert_eq!(fmi3EnterConfigurationMode(f.c), FMI3_OK) };
