@@ -270,6 +270,7 @@ fuzz:
 	tools/fuzz.sh
 
 test-python: fmu release venv
+	$(CARGO) build --release --locked --example bench
 	$(VPY) -m pytest -q python/tests
 
 # Frequency-regulation study (docs/studies/frequency-regulation.md): Rust reference, fmpy and
