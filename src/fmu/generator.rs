@@ -120,19 +120,30 @@ impl GeneratorModel {
     fn input_rates(&mut self, t: f64, inputs: &Inputs) -> InputRates {
         let u = [inputs.f_grid, inputs.t_hyd, inputs.v_grid, inputs.excitation];
         let auto = self.history.rates(t, &u);
-        let on = self
-            .param_values()
-            .get_bool(&sim::spec::EXTRAPOLATE_INPUTS)
-            .unwrap_or(true);
-        let r: Vec<f64> = (0..CHANNELS)
-            .map(|k| self.derivatives[k].unwrap_or(if on { auto[k] } else { 0.0 }))
-            .collect();
+        let on = self.resolved_param(&sim::spec::EXTRAPOLATE_INPUTS) != 0.0;
+        let r: [f64; CHANNELS] = std::array::from_fn(|k| self.derivatives[k].unwrap_or(if on { auto[k] } else { 0.0 }));
         self.derivatives = [None; CHANNELS];
         InputRates {
             f_grid: r[0],
             t_hyd: r[1],
             v_grid: r[2],
             excitation: r[3],
+        }
+    }
+
+    /// One parameter's value as [`Self::param_values`] resolves it (explicit > machine >
+    /// default), without building the whole table: read at every step, where resolving every
+    /// parameter (a sorted map of ≈ 140 names) cost half of a Krangfors G2 doStep.
+    fn resolved_param(&self, spec: &crate::params::ParamSpec) -> f64 {
+        let explicit = self.roles.iter().enumerate().find_map(|(i, role)| match role {
+            Role::Param(s) if s.name == spec.name && self.explicit[i] => Some(&self.values[i]),
+            _ => None,
+        });
+        match explicit {
+            Some(Value::Real(x)) => *x,
+            Some(Value::Integer(x)) => f64::from(*x),
+            Some(Value::Boolean(b)) => f64::from(u8::from(*b)),
+            _ => self.machine.values.0.get(spec.name).copied().unwrap_or(spec.default),
         }
     }
 
