@@ -300,3 +300,68 @@ fn modes_floquet_json_adds_the_floquet_data_beside_the_modes() {
     assert!(v["floquet"]["spectral_radius"].as_f64().unwrap() < 1.0);
     assert!(v["floquet"]["unresolved_multipliers"].as_u64().unwrap() > 0);
 }
+
+/// Forward and backward content |u + iw|², |u − iw|² of the stator-frame pair (u, w) of a shape.
+fn circular(v: &nalgebra::DVector<Complex64>, u: usize, w: usize, sign: f64) -> (f64, f64) {
+    let i = Complex64::new(0.0, 1.0);
+    let (a, b) = (v[u], v[w] * sign);
+    ((a + i * b).norm_sqr(), (a - i * b).norm_sqr())
+}
+
+#[test]
+fn floquet_labels_come_from_the_dominant_harmonic() {
+    // The Paper A rig with its unbalance: a Floquet mode is named from its own periodic factor,
+    // the dominant harmonic's coefficients P_k of p(t) (the motion's strongest line), not from
+    // the monodromy's eigenvector (the state at phase 0). A real multiplier has a real
+    // eigenvector, whose circular components are equal: read from it, the 25 Hz mode was
+    // "translation none"; its line e^{(λ₀ + iω)t} P_1 whirls.
+    let mut p = prepared("paper_a_rig", &[]);
+    let f = floquet(
+        &mut p,
+        FloquetOptions {
+            harmonics: 16,
+            steps_per_period: None,
+        },
+    )
+    .unwrap();
+    let (fm, data) = f.modes(&mut p).unwrap();
+    let mut real_multiplier = 0;
+    for (md, fd) in fm.iter().zip(&data) {
+        let j = f.index_of(md);
+        let conj = (f.exponents[j] - md.eigenvalue()).norm() > (f.exponents[j].conj() - md.eigenvalue()).norm();
+        let pk = f.harmonic_vectors[j]
+            .as_ref()
+            .expect("a resolved mode has its dominant harmonic");
+        let pk = if conj { pk.map(|z| z.conj()) } else { pk.clone() };
+        let v = f.vectors.column(j).into_owned();
+        let (pair, sign) = match md.kind.as_str() {
+            "translation" => ((0, 1), 1.0),
+            "tilt" => ((3, 2), -1.0),
+            other => panic!("the rig's resolved modes are rotor modes, not {other}"),
+        };
+        let (fw, bw) = circular(&pk, pair.0, pair.1, sign);
+        let (vf, vb) = circular(&v, pair.0, pair.1, sign);
+        println!(
+            "  {:12} {:9} {:9.5} Hz branch {} (share {:.3}): dominant harmonic forward/backward {:.4}, monodromy eigenvector {:.4}",
+            md.kind,
+            md.whirl,
+            md.frequency_hz,
+            fd.branch,
+            fd.dominant_share,
+            fw / bw,
+            vf / vb
+        );
+        assert_ne!(md.whirl, "none", "{} at {} Hz", md.kind, md.frequency_hz);
+        assert_eq!(md.whirl, if fw > bw { "forward" } else { "backward" });
+        if fd.multiplier_im.abs() <= 1e-12 * fd.multiplier_abs {
+            real_multiplier += 1;
+            // the old rule's reading: no direction in a real vector
+            assert!((vf / vb - 1.0).abs() < 1e-9, "{vf} {vb}");
+            assert!((fw / bw - 1.0).abs() > 0.1, "{fw} {bw}");
+        }
+    }
+    assert!(
+        real_multiplier >= 1,
+        "the rig's orbit has a real multiplier among the resolved ones"
+    );
+}

@@ -240,7 +240,7 @@ fn electrical_modes_are_named_by_their_windings() {
 }
 
 #[test]
-fn linear_matrix_analyses_refuse_tilting_pad_machines() {
+fn analyses_on_tilting_pad_machines_and_refusals() {
     // frf is on the linearised time-domain equations: the rim on tilting pads has an FRF
     let (o, _) = run(&["frf", "--machine", "prototype_tilting_pad", "--points", "5", "--json"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -278,15 +278,77 @@ fn linear_matrix_analyses_refuse_tilting_pad_machines() {
             assert!((p - q).abs() <= 1e-9 * q.abs().max(1e-12), "{k}: {p} vs {q}");
         }
     }
-    for args in [
-        &["harmonic", "--machine", "krangfors_g2", "--set", "bearing.model=1"][..],
-        &["campbell", "--machine", "paper_a_rig"][..],
-    ] {
+    // harmonic is on the linearised time-domain equations: the rim on tilting pads has a
+    // harmonic response, its 1x forward whirl the orbit's (the unbalance is static on the
+    // rim's hub axes); a machine `simulate` refuses is refused with simulate's reason
+    let h = json(&[
+        "harmonic",
+        "--machine",
+        "prototype_tilting_pad",
+        "--set",
+        "unbalance.mass=100",
+        "--set",
+        "unbalance.radius=4",
+        "--harmonics",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(h["model"], "linear");
+    assert_eq!(h["machine_model"], "flexible_rim");
+    assert_eq!(h["harmonics"].as_array().unwrap().len(), 4);
+    let x1 = h["harmonics"][1]["response"]["x"]["amplitude"].as_f64().unwrap();
+    let fw = h["forward_radius_m"].as_f64().unwrap();
+    assert!(x1 > 1e-6 && (x1 / fw - 1.0).abs() < 1e-6, "{x1} {fw}");
+    assert!(h["harmonics"][1]["force"].is_null());
+    let refusal = |args: &[&str]| {
+        let (o, _) = run(args);
+        assert!(!o.status.success(), "{args:?}");
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let tp = ["--machine", "krangfors_g2", "--set", "bearing.model=1"];
+    let sim = refusal(&[&["simulate", "--stop", "0.01"][..], &tp].concat());
+    let har = refusal(&[&["harmonic"][..], &tp].concat());
+    assert!(har.contains("statically unstable"), "{har}");
+    assert_eq!(har, sim);
+    for args in [&["campbell", "--machine", "paper_a_rig"][..]] {
         let (o, _) = run(args);
         assert!(!o.status.success(), "{args:?}");
         assert!(
             String::from_utf8_lossy(&o.stderr).contains("tilting-pad bearings"),
             "{args:?}"
         );
+    }
+}
+
+#[test]
+fn an_electromechanical_swing_has_no_whirl() {
+    // The G2 machine's swing of the rotor lead has lateral content at round-off (1.4e-26 of
+    // its kinetic energy; 2.5e-13 with the constructed shapes): its whirl was read forward on
+    // one preset and backward on the other. Below modal::LATERAL_WHIRL_MIN of lateral energy
+    // a mode has no whirl, on both presets alike; the lateral modes keep theirs.
+    let swing = |machine: &str| -> (String, String, Vec<String>) {
+        let (o, _) = run(&["modes", "--machine", machine, "--json"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let ms = v["modes"].as_array().unwrap();
+        let em: Vec<&serde_json::Value> = ms.iter().filter(|m| m["kind"] == "electromechanical").collect();
+        assert_eq!(em.len(), 1, "{machine}: one swing");
+        let lateral: Vec<String> = ms
+            .iter()
+            .filter(|m| m["kind"] == "translation" || m["kind"] == "tilt")
+            .map(|m| m["whirl"].as_str().unwrap().to_string())
+            .collect();
+        (
+            em[0]["kind"].as_str().unwrap().into(),
+            em[0]["whirl"].as_str().unwrap().into(),
+            lateral,
+        )
+    };
+    let (a, b) = (swing("krangfors_g2"), swing("krangfors_g2_shapes"));
+    println!("krangfors_g2: {} {}; krangfors_g2_shapes: {} {}", a.0, a.1, b.0, b.1);
+    assert_eq!((&a.0, &a.1), (&b.0, &b.1));
+    assert_eq!(a.1, "none");
+    for l in a.2.iter().chain(&b.2) {
+        assert!(l == "forward" || l == "backward", "{l}");
     }
 }

@@ -157,6 +157,9 @@ pub struct Floquet {
     /// harmonic's share of p(t).
     pub mean_branches: Vec<i64>,
     pub shares: Vec<f64>,
+    /// The dominant harmonic's coefficient vector P_k of each resolved mode's periodic factor
+    /// ((q, q̇, y) components), from which the mode is named ([`Floquet::modes`]).
+    pub harmonic_vectors: Vec<Option<DVector<Complex64>>>,
     /// The orbit-mean mode (eigenvalue) each was paired with.
     pub paired: Vec<Complex64>,
     /// Whether Φ(T) resolves each multiplier ([`RESOLUTION`]).
@@ -268,6 +271,18 @@ pub fn dominant_harmonic(p: &[DVector<Complex64>], n: usize, scales: &[f64], max
         }
     }
     (best, if total > 0.0 { best_e / total } else { 0.0 })
+}
+
+/// The coefficient P_k = (1/N) Σ_s p_s e^{−2πiks/N} of harmonic k of a periodic record over
+/// one period, every component.
+pub fn harmonic_coefficients(p: &[DVector<Complex64>], k: i64) -> DVector<Complex64> {
+    let big_n = p.len();
+    let mut c = DVector::from_element(p.first().map_or(0, |v| v.len()), Complex64::new(0.0, 0.0));
+    for (sidx, ps) in p.iter().enumerate() {
+        let e = Complex64::from_polar(1.0 / big_n as f64, -2.0 * PI * k as f64 * sidx as f64 / big_n as f64);
+        c += ps * e;
+    }
+    c
 }
 
 /// MAC of two vectors in the scaled coordinates.
@@ -458,6 +473,8 @@ pub fn floquet(prep: &mut Prepared, opts: FloquetOptions) -> Result<Floquet, Ana
     let mut order: Vec<usize> = (0..d).collect();
     order.sort_by_key(|&j| e.values[j].im < 0.0);
     let mut found: Vec<Option<(i64, f64)>> = vec![None; d];
+    // the dominant harmonic's coefficients P_k of p(t) (the labels' shape)
+    let mut harmonic_vectors: Vec<Option<DVector<Complex64>>> = vec![None; d];
     for &j in &order {
         if !resolved[j] {
             continue;
@@ -473,6 +490,7 @@ pub fn floquet(prep: &mut Prepared, opts: FloquetOptions) -> Result<Floquet, Ana
         found[j] = Some(match partner {
             Some(q) => {
                 let (k, share) = found[q].expect("computed");
+                harmonic_vectors[j] = harmonic_vectors[q].as_ref().map(|v| v.map(|z| z.conj()));
                 (-k, share)
             }
             None => {
@@ -499,7 +517,9 @@ pub fn floquet(prep: &mut Prepared, opts: FloquetOptions) -> Result<Floquet, Ana
                         })
                     })
                     .collect();
-                dominant_harmonic(&traj, n, &scales, max_k)
+                let (k, share) = dominant_harmonic(&traj, n, &scales, max_k);
+                harmonic_vectors[j] = Some(harmonic_coefficients(&traj, k));
+                (k, share)
             }
         });
     }
@@ -522,6 +542,7 @@ pub fn floquet(prep: &mut Prepared, opts: FloquetOptions) -> Result<Floquet, Ana
     Ok(Floquet {
         mean_branches,
         shares,
+        harmonic_vectors,
         resolved,
         period,
         omega,
@@ -553,7 +574,24 @@ impl Floquet {
             values: keep.iter().map(|&j| self.exponents[j]).collect(),
             vectors: DMatrix::from_fn(self.vectors.nrows(), keep.len(), |i, k| self.vectors[(i, keep[k])]),
         };
-        let ms = modes_of_spectrum(&self.mean.lin, &spectrum, &layout)?;
+        let named = modes_of_spectrum(&self.mean.lin, &spectrum, &layout)?;
+        // the labels from each mode's own periodic factor: the dominant harmonic's coefficients
+        // P_k (the motion's strongest line e^{(λ₀ + ikω)t} P_k), not the monodromy's eigenvector
+        // (the state at phase 0, real for a real multiplier: no whirl to read from it)
+        let by_harmonic = Eigen {
+            values: spectrum.values.clone(),
+            vectors: DMatrix::from_fn(self.vectors.nrows(), keep.len(), |i, k| {
+                self.harmonic_vectors[keep[k]]
+                    .as_ref()
+                    .map_or(self.vectors[(i, keep[k])], |v| v[i])
+            }),
+        };
+        let relabel = modes_of_spectrum(&self.mean.lin, &by_harmonic, &layout)?;
+        let ms: Vec<Mode> = named
+            .into_iter()
+            .zip(relabel)
+            .map(|(md, h)| relabelled(md, h))
+            .collect();
         let data = ms
             .iter()
             .map(|md| {
@@ -606,6 +644,31 @@ impl Floquet {
     /// Largest |μ| (the orbit is asymptotically stable when below 1 but for neutral directions).
     pub fn spectral_radius(&self) -> f64 {
         self.multipliers.iter().map(|m| m.norm()).fold(0.0, f64::max)
+    }
+}
+
+/// The mode `md` (named from the monodromy's eigenvector) with the labels of `h`, the same
+/// exponent named from its dominant harmonic: class, whirl, wave number and energy shares; a
+/// mode of the windings keeps its name by participation (which needs the true eigenvector and
+/// its left partner).
+fn relabelled(md: Mode, h: Mode) -> Mode {
+    if ["field_winding", "d_damper", "q_damper", "electromechanical"].contains(&md.kind.as_str()) {
+        let whirl = if md.kind == "electromechanical" {
+            h.whirl
+        } else {
+            md.whirl.clone()
+        };
+        return Mode { whirl, ..md };
+    }
+    Mode {
+        kind: h.kind,
+        whirl: h.whirl,
+        wave_number: h.wave_number,
+        direction_rotor: h.direction_rotor,
+        fixed_frame_frequency_hz: h.fixed_frame_frequency_hz,
+        membrane_fraction: h.membrane_fraction,
+        energy_shares: h.energy_shares,
+        ..md
     }
 }
 

@@ -10,6 +10,7 @@ pub mod critical;
 pub mod decay;
 pub mod eigen;
 pub mod floquet;
+pub mod harmonic;
 pub mod linear;
 pub mod modal;
 pub mod modes;

@@ -10,7 +10,9 @@
 //!   brackets), `electromechanical` (the rotor lead ψ swinging on the synchronising torque; a
 //!   free lead is `rigid_body`); `whirl` forward/backward from the circular components
 //!   u ± i w of the pairs (x, y), (θy, −θx), (journal x, y) weighted by their inertia (`none`
-//!   without rotation, for real eigenvalues or when both are within 1e-6);
+//!   without rotation, for real eigenvalues, when both are within 1e-6, or when the lateral
+//!   motion carries less than [`LATERAL_WHIRL_MIN`] of the mode's kinetic energy — a swing of
+//!   the rotor lead whose lateral content is round-off has no whirl);
 //! - flexible rim (hub frame turning at Ω): the eigenvector is taken to the coordinates of the
 //!   constant-speed model (ring motion relative to the stator field: v + Rψ, ψ_j + ψ) and named
 //!   by [`crate::analysis::rim_modes::classify`] — wave number, `hub_translation`,
@@ -58,6 +60,18 @@ pub const ELECTRICAL_DOMINANT: f64 = 0.5;
 /// hinge on it on the presets (the default machine's swing has 0.165, its mechanical modes
 /// below 2e-8).
 pub const ELECTROMECHANICAL_MIN: f64 = 0.1;
+
+/// Share of a mode's kinetic energy in the lateral motion (rotor translation and tilt,
+/// journals, housings) below which the mode has no whirl (`none`): a lateral amplitude below
+/// 1e-3 of the mode's. The rotor lead's swing of the G2 machine carries 1.4e-26 of its energy
+/// laterally (round-off; the whirl of that round-off read forward) and 2.5e-13 with the
+/// constructed shapes (their rotor-angle-mean coupling; read backward).
+pub const LATERAL_WHIRL_MIN: f64 = 1e-6;
+
+/// The share of the energy shares `shares` in the parts other than the rotor lead.
+fn lateral_share(shares: &[(String, f64)]) -> f64 {
+    shares.iter().filter(|(n, _)| n != "lead").map(|(_, v)| v).sum()
+}
 
 /// The winding of a first-order state of the electrical machine (by its unknown's name,
 /// `crate::sim::equations::electrical_states`), None for any other state.
@@ -329,7 +343,8 @@ impl<'a> Namer<'a> {
                     pairs.push((4, 5, 1.0, mj));
                     pairs.push((6, 7, 1.0, mj));
                 }
-                mode.whirl = stator_whirl(x, &pairs, lin.omega, mode.overdamped || zero).into();
+                let lateral = lateral_share(&shares) >= LATERAL_WHIRL_MIN;
+                mode.whirl = stator_whirl(x, &pairs, lin.omega, mode.overdamped || zero || !lateral).into();
                 mode.energy_shares = shares;
             }
             Namer::Rig { mass, j_d, housing } => {

@@ -92,7 +92,7 @@ pub fn state_at_phase(
 }
 
 /// The harmonics R̂_k of the residual sampled along the orbit.
-fn residual_harmonics(
+pub fn residual_harmonics(
     sys: &mut dyn Equations,
     samples: &[State],
     order: usize,

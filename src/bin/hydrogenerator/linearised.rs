@@ -295,8 +295,8 @@ pub fn campbell(
     Ok(())
 }
 
-/// The analyses still on their own linear matrices (`harmonic`, `campbell` over `f_grid` on
-/// linear bearings and on the test rig) model linear bearings only: they refuse a machine on
+/// The analyses still on their own linear matrices (`campbell` over `f_grid` on linear bearings
+/// and on the test rig) model linear bearings only: they refuse a machine on
 /// tilting pads, and a machine that `simulate` refuses, with its reason.
 pub fn linear_matrices_guard(r: &Resolved, what: &str) -> Result<(), String> {
     let tilting =

@@ -60,7 +60,7 @@ enum Command {
     Simulate(simulate::Args),
     /// Magnetic pull on the rigid rotor held at a relative eccentricity, total and per pole.
     Ump(ump::Args),
-    /// Steady response to the shape deviations, harmonic by harmonic (force and response spectra).
+    /// Steady response to the loads that turn with the rotor (unbalance, shapes), harmonic by harmonic, on the linearised time-domain equations (force and response spectra).
     Harmonic(harmonic::Args),
     /// Tilting-pad bearing coefficients at a journal position (pad solver and time-domain model).
     Bearing(bearing::Args),
