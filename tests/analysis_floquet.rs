@@ -7,6 +7,9 @@
 //! (two runs of `MachineSim::step`, perturbed and unperturbed, `analysis::decay::orbit_decay`)
 //! within 1 %.
 
+mod analysis_support;
+
+use analysis_support::least_damped;
 use hydrogenerator::analysis::decay::{left_eigenvector, orbit_decay};
 use hydrogenerator::analysis::floquet::{floquet, FloquetOptions};
 use hydrogenerator::analysis::modal::Mode;
@@ -23,18 +26,6 @@ fn prepared(name: &str, sets: &[(&str, f64)]) -> Prepared {
         v.set(k, *x);
     }
     Prepared::new(&m, &v, &Inputs::default()).unwrap()
-}
-
-/// The oscillating structural modes, least damped first.
-fn least_damped(ms: &[Mode], count: usize) -> Vec<Mode> {
-    let mut osc: Vec<Mode> = ms
-        .iter()
-        .filter(|m| !m.overdamped && !m.neutral && m.frequency_hz > 1e-3 && m.kind != "rigid_body")
-        .cloned()
-        .collect();
-    osc.sort_by(|a, b| a.damping_ratio.total_cmp(&b.damping_ratio));
-    osc.truncate(count);
-    osc
 }
 
 /// The trapezoidal rule's multiplier of one sub-step h for the exponent λ: (1 + λh/2)/(1 − λh/2).

@@ -5,8 +5,10 @@
 //! a machine the time domain refuses is refused by the analysis with the same reason; a
 //! degenerate machine is answered or refused in bounded time.
 
+mod analysis_support;
+
+use analysis_support::least_damped;
 use hydrogenerator::analysis::decay::free_decay;
-use hydrogenerator::analysis::modal::Mode;
 use hydrogenerator::analysis::operating::{About, Prepared};
 use hydrogenerator::machine::Machine;
 use hydrogenerator::params::ParamValues;
@@ -27,18 +29,6 @@ fn machine(name: &str, sets: &[(&str, f64)]) -> (Machine, ParamValues) {
         v.set(k, *x);
     }
     (m, v)
-}
-
-/// The oscillating structural modes, least damped first.
-fn least_damped(ms: &[Mode], count: usize) -> Vec<Mode> {
-    let mut osc: Vec<Mode> = ms
-        .iter()
-        .filter(|m| !m.overdamped && !m.neutral && m.frequency_hz > 1e-3 && m.kind != "rigid_body")
-        .cloned()
-        .collect();
-    osc.sort_by(|a, b| a.damping_ratio.total_cmp(&b.damping_ratio));
-    osc.truncate(count);
-    osc
 }
 
 fn check_decay(name: &str, sets: &[(&str, f64)], count: usize) {

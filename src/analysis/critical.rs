@@ -409,8 +409,8 @@ pub fn track(speeds: &[f64], at: &[Option<Vec<Mode>>], count: usize, running_rpm
     tracks
 }
 
-/// Name each track by its class and whirl at the tracked speed nearest the running speed
-/// (what `modes` reports there), numbered when repeated.
+/// Name each track by its class and whirl (none when `none`) at the tracked speed nearest the
+/// running speed (what `modes` reports there), numbered when repeated.
 fn label(tracks: &mut [Track], speeds: &[f64], running_rpm: f64) {
     let mut names: Vec<String> = Vec::new();
     for t in tracks.iter_mut() {
@@ -427,7 +427,13 @@ fn label(tracks: &mut [Track], speeds: &[f64], running_rpm: f64) {
         let mut name = near.map_or_else(
             || "mode".to_string(),
             |(_, p)| {
-                let mut n = format!("{} {}", p.kind, p.whirl);
+                // no whirl word for a mode without one (`none`: a swing of the rotor lead, a
+                // winding's mode)
+                let mut n = if p.whirl == "none" {
+                    p.kind.clone()
+                } else {
+                    format!("{} {}", p.kind, p.whirl)
+                };
                 if let Some(w) = p.wave_number {
                     n.push_str(&format!(" n={w}"));
                 }
