@@ -310,14 +310,14 @@ fn analyses_on_tilting_pad_machines_and_refusals() {
     let har = refusal(&[&["harmonic"][..], &tp].concat());
     assert!(har.contains("statically unstable"), "{har}");
     assert_eq!(har, sim);
-    for args in [&["campbell", "--machine", "paper_a_rig"][..]] {
-        let (o, _) = run(args);
-        assert!(!o.status.success(), "{args:?}");
-        assert!(
-            String::from_utf8_lossy(&o.stderr).contains("tilting-pad bearings"),
-            "{args:?}"
-        );
-    }
+    // campbell over grid frequency on the rig still uses its own matrices: refused
+    let args = ["campbell", "--machine", "paper_a_rig"];
+    let (o, _) = run(&args);
+    assert!(!o.status.success(), "{args:?}");
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("tilting-pad bearings"),
+        "{args:?}"
+    );
 }
 
 #[test]
