@@ -305,6 +305,13 @@ fn analyses_on_tilting_pad_machines_and_refusals() {
         assert!(!o.status.success(), "{args:?}");
         String::from_utf8_lossy(&o.stderr).into_owned()
     };
+    // on the rig's orbit (ε ≈ 0.7) the linear response is not the orbit: answered, with a warning
+    let (o, _) = run(&["harmonic", "--machine", "paper_a_rig", "--harmonics", "2", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v["nonlinear_residual"].as_f64().unwrap() > 1e-2);
+    let warn = String::from_utf8_lossy(&o.stderr);
+    assert!(warn.contains("warning") && warn.contains("`orbit`"), "{warn}");
     let tp = ["--machine", "krangfors_g2", "--set", "bearing.model=1"];
     let sim = refusal(&[&["simulate", "--stop", "0.01"][..], &tp].concat());
     let har = refusal(&[&["harmonic"][..], &tp].concat());

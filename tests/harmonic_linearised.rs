@@ -67,6 +67,11 @@ fn max_radius(r: &HarmonicResponse, points: usize) -> f64 {
 /// Relative differences of the harmonic response from the settled time domain: the largest
 /// over orders 0…kmax of |ĉ_k − c_k| / max_k |c_k| on (x, y), and of the largest radius.
 fn against_time_domain(name: &str, sets: &[(&str, f64)], kmax: u32, settle: usize) -> (f64, f64) {
+    against(name, sets, kmax, settle).0
+}
+
+/// [`against_time_domain`] and the response's `nonlinear_residual`.
+fn against(name: &str, sets: &[(&str, f64)], kmax: u32, settle: usize) -> ((f64, f64), f64) {
     let (m, v) = machine(name, sets);
     let mut p = Prepared::new(&m, &v, &Inputs::default()).unwrap();
     let (_, r) = harmonic_response(&mut p, kmax, 256).unwrap();
@@ -84,6 +89,10 @@ fn against_time_domain(name: &str, sets: &[(&str, f64)], kmax: u32, settle: usiz
         }
     }
     let rmax = max_radius(&r, 400);
+    println!(
+        "{name:22} nonlinear residual along the response {:.3e}",
+        r.nonlinear_residual
+    );
     let (fw, _) = r.synchronous_whirl();
     println!(
         "{name:22} harmonic: 1x forward radius {:.6e} m, largest radius {rmax:.6e} m, time domain {rmax_td:.6e} m ({:+.4} %); largest difference of an order {:.3e} of the largest order",
@@ -91,7 +100,7 @@ fn against_time_domain(name: &str, sets: &[(&str, f64)], kmax: u32, settle: usiz
         100.0 * (rmax / rmax_td - 1.0),
         worst,
     );
-    (worst, rmax / rmax_td - 1.0)
+    ((worst, rmax / rmax_td - 1.0), r.nonlinear_residual)
 }
 
 #[test]
@@ -145,10 +154,21 @@ fn harmonic_response_on_tilting_pads_in_the_stator_frame() {
     // preset's ε ≈ 0.7, where `orbit`'s harmonic balance is the analysis to use).
     let m = Machine::load("paper_a_rig", None).unwrap();
     let mu = m.resolved_values().0["unbalance.mass"];
-    let e: Vec<f64> = [0.001, 0.003, 0.01]
+    let runs: Vec<((f64, f64), f64)> = [0.001, 0.003, 0.01, 1.0]
         .iter()
-        .map(|s| against_time_domain("paper_a_rig", &[("unbalance.mass", s * mu)], 8, 20).1)
+        .map(|s| against("paper_a_rig", &[("unbalance.mass", s * mu)], 8, 20))
         .collect();
+    let e: Vec<f64> = runs.iter().map(|r| r.0 .1).collect();
+    // the response's own measure of its nonlinearity follows the difference (measured 2.8e-5,
+    // 2.5e-4, 2.5e-3 against 1.2e-5, 1.8e-4, 1.8e-3): small where the linear response is the
+    // orbit, 2e6 at the preset (where `harmonic` warns)
+    for r in &runs[..3] {
+        assert!(
+            r.1 > 0.1 * r.0 .1.abs() && r.1 < 100.0 * r.0 .1.abs().max(1e-6),
+            "{runs:?}"
+        );
+    }
+    assert!(runs[3].1 > 1e-2, "{runs:?}");
     assert!(e[0].abs() < 1e-4, "{e:?}");
     let slope = (e[2] / e[1]).ln() / (10.0f64 / 3.0).ln();
     println!("paper_a_rig: order of the difference in the unbalance {slope:.3}");

@@ -58,6 +58,12 @@ pub struct HarmonicResponse {
     pub unknowns: Vec<DVector<Complex64>>,
     /// The states z(τ_j) at the N angles τ_j = 2πj/N after the operating point's.
     pub states: Vec<State>,
+    /// How far the response is from solving the nonlinear equations: the residual's harmonics
+    /// k ≥ 1 along z(τ) relative to those of the forcing at z₀, ‖R̂(z)‖ / ‖R̂(z₀)‖ (0 for linear
+    /// laws up to round-off, and when the forcing is round-off: below 1e-9 of the static load
+    /// ‖K̄ q₀‖). Of the order of the response's error: a large value says the orbit is the
+    /// harmonic balance's (`orbit`), not the linearisation's.
+    pub nonlinear_residual: f64,
 }
 
 /// The harmonic response of the machine `prep` up to order `kmax` with `samples` angles per
@@ -132,6 +138,15 @@ pub fn harmonic_response(
         .iter()
         .map(|&ph| state_at_phase(point, &x, n, omega, ph, slot))
         .collect();
+    let along = residual_harmonics(sys, &states, order)?;
+    let size = |r: &[DVector<Complex64>]| r[1..].iter().map(|v| v.norm_squared()).sum::<f64>().sqrt();
+    let (forcing, left) = (size(&rh), size(&along));
+    let static_load = (&lin.stiffness * &point.x.q).norm();
+    let nonlinear_residual = if forcing > 1e-9 * static_load && forcing > 0.0 {
+        left / forcing
+    } else {
+        0.0
+    };
     // the outputs along the response, and their Fourier coefficients in τ
     let mut orders: Vec<OrderResponse> = (0..=kmax)
         .map(|k| OrderResponse {
@@ -158,6 +173,7 @@ pub fn harmonic_response(
             orders,
             unknowns: x,
             states,
+            nonlinear_residual,
         },
     ))
 }

@@ -47,6 +47,10 @@ fn shape_forces(r: &crate::common::Resolved, kmax: u32, samples: usize) -> Resul
     Ok(Some(dft(&hist, kmax)))
 }
 
+/// `nonlinear_residual` above which `harmonic` warns that the linear response is not the
+/// orbit: 1 % of the forcing left by the linearisation (the response's error is of that order).
+const NONLINEAR_WARNING: f64 = 1e-2;
+
 /// The magnetic law's label (`magnetic.model`).
 fn magnetic_law(r: &crate::common::Resolved) -> &'static str {
     if r.values.0.get("magnetic.model").copied().unwrap_or(0.0) == 0.0 {
@@ -62,6 +66,12 @@ pub fn run(a: &Args) -> Result<(), String> {
     let mut prep = Prepared::new(&r.machine, &r.values, &r.inputs).map_err(|e| e.to_string())?;
     let (lin, sr) = harmonic_response(&mut prep, a.harmonics, a.samples).map_err(|e| e.to_string())?;
     let forces = shape_forces(&r, a.harmonics, a.samples)?;
+    if sr.nonlinear_residual > NONLINEAR_WARNING {
+        eprintln!(
+            "hydrogenerator: warning: the response is not small for the linearisation: the nonlinear equations' residual along it is {:.2e} of the forcing (the films or the Maxwell stress); `orbit` gives the periodic orbit by harmonic balance",
+            sr.nonlinear_residual
+        );
+    }
     let omega = sr.omega;
     let rev = omega / (2.0 * PI);
     // the oscillating modes of the same linearisation within the orders shown, stator frame
@@ -217,6 +227,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             "forward_radius_m": fw.norm(),
             "backward_radius_m": bw.norm(),
             "operating_point_iterations": lin.point.iterations,
+            "nonlinear_residual": sr.nonlinear_residual,
         }));
     } else {
         println!(
