@@ -356,3 +356,47 @@ fn floquet_labels_come_from_the_dominant_harmonic() {
         "the rig's orbit has a real multiplier among the resolved ones"
     );
 }
+
+#[test]
+fn floquet_modes_of_the_windings_with_unresolved_multipliers() {
+    // The G2 machine on heavily damped bearings (c = 1e8 N s/m): its lateral modes decay by
+    // more than 1e6 within a revolution (unresolved), so the listed exponents are a part of the
+    // monodromy's spectrum. The windings' modes are named by participation from the left
+    // eigenvectors of the whole basis (a part alone has none: the naming once failed on it),
+    // as the static point names them.
+    let sets = [("bearing.c_a", 1e8), ("bearing.c_b", 1e8)];
+    let mut p = prepared("krangfors_g2", &sets);
+    let st = p.linearise(About::Static).unwrap();
+    let statics = p.modes_of(&st).unwrap();
+    let f = floquet(
+        &mut p,
+        FloquetOptions {
+            harmonics: 4,
+            steps_per_period: None,
+        },
+    )
+    .unwrap();
+    let unresolved = f.resolved.iter().filter(|r| !**r).count();
+    assert!(
+        unresolved > 0,
+        "every multiplier resolved: the case does not test a partial spectrum"
+    );
+    let (fm, _) = f.modes(&mut p).unwrap();
+    let windings = ["field_winding", "d_damper", "q_damper", "electromechanical"];
+    let kinds = |ms: &[Mode]| -> Vec<String> {
+        let mut k: Vec<String> = ms
+            .iter()
+            .filter(|m| windings.contains(&m.kind.as_str()))
+            .map(|m| m.kind.clone())
+            .collect();
+        k.sort();
+        k
+    };
+    println!(
+        "{unresolved} unresolved; Floquet {:?}, static {:?}",
+        kinds(&fm),
+        kinds(&statics)
+    );
+    assert_eq!(kinds(&fm), kinds(&statics));
+    assert_eq!(kinds(&fm).len(), 4);
+}

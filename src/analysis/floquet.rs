@@ -61,7 +61,7 @@
 
 use super::eigen::{eigen, Eigen};
 use super::linear::{AnalysisError, LinearSystem};
-use super::modal::{modes_of_spectrum, Mode};
+use super::modal::{modes_of_partial_spectrum, modes_of_spectrum, Mode};
 use super::operating::{About, Linearised, Prepared};
 use crate::limits;
 use crate::sim::{Inputs, MachineSim};
@@ -574,7 +574,8 @@ impl Floquet {
             values: keep.iter().map(|&j| self.exponents[j]).collect(),
             vectors: DMatrix::from_fn(self.vectors.nrows(), keep.len(), |i, k| self.vectors[(i, keep[k])]),
         };
-        let named = modes_of_spectrum(&self.mean.lin, &spectrum, &layout)?;
+        // participation from the left eigenvectors of the whole monodromy basis
+        let named = modes_of_partial_spectrum(&self.mean.lin, &spectrum, &layout, &self.vectors, &keep)?;
         // the labels from each mode's own periodic factor: the dominant harmonic's coefficients
         // P_k (the motion's strongest line e^{(λ₀ + ikω)t} P_k), not the monodromy's eigenvector
         // (the state at phase 0, real for a real multiplier: no whirl to read from it)

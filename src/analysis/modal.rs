@@ -150,6 +150,37 @@ pub fn modes(lin: &LinearSystem, layout: &Layout) -> Result<Vec<Mode>, AnalysisE
 /// (δq, δq̇, δy) of `lin`, e.g. the Floquet exponents of [`super::floquet`]), sorted by natural
 /// frequency, named for `layout` with the matrices of `lin`.
 pub fn modes_of_spectrum(lin: &LinearSystem, e: &Eigen, layout: &Layout) -> Result<Vec<Mode>, AnalysisError> {
+    let all: Vec<usize> = (0..e.values.len()).collect();
+    name_spectrum(lin, e, layout, e.vectors.is_square().then_some((&e.vectors, &all[..])))
+}
+
+/// [`modes_of_spectrum`] of a part of a spectrum (e.g. the resolved Floquet multipliers):
+/// `basis` is the whole eigenvector basis (square) and `columns[j]` the column of `basis`
+/// that the j-th entry of `e` is, so that the participation factors take the left
+/// eigenvectors of the whole basis.
+pub fn modes_of_partial_spectrum(
+    lin: &LinearSystem,
+    e: &Eigen,
+    layout: &Layout,
+    basis: &DMatrix<Complex64>,
+    columns: &[usize],
+) -> Result<Vec<Mode>, AnalysisError> {
+    if !basis.is_square() || columns.len() != e.values.len() || columns.iter().any(|&c| c >= basis.ncols()) {
+        return Err(AnalysisError::Input(
+            "the eigenvector basis is not square or does not hold the spectrum's columns".into(),
+        ));
+    }
+    name_spectrum(lin, e, layout, Some((basis, columns)))
+}
+
+/// The modes of `e`, the participation factors from the left eigenvectors of `basis` (none
+/// without a basis: named by energy alone).
+fn name_spectrum(
+    lin: &LinearSystem,
+    e: &Eigen,
+    layout: &Layout,
+    basis: Option<(&DMatrix<Complex64>, &[usize])>,
+) -> Result<Vec<Mode>, AnalysisError> {
     let scale = e.values.iter().map(|z| z.norm()).fold(0.0, f64::max).max(1e-300);
     let namer = Namer::new(layout);
     let (n, m) = (lin.n, lin.m);
@@ -162,10 +193,11 @@ pub fn modes_of_spectrum(lin: &LinearSystem, e: &Eigen, layout: &Layout) -> Resu
         .enumerate()
         .filter_map(|(i, s)| winding_of(s).map(|w| (2 * n + i, w)))
         .collect();
-    let left = if windings.is_empty() {
-        None
-    } else {
-        Some(e.vectors.transpose().lu())
+    // the left eigenvectors need the whole eigenvector basis (a part of a spectrum without it
+    // is named by energy alone)
+    let left = match basis {
+        Some((b, cols)) if !windings.is_empty() => Some((b.transpose().lu(), b, cols)),
+        _ => None,
     };
     let mut out = Vec::new();
     for (idx, &lam0) in e.values.iter().enumerate() {
@@ -206,14 +238,15 @@ pub fn modes_of_spectrum(lin: &LinearSystem, e: &Eigen, layout: &Layout) -> Resu
             field_shape: None,
         };
         namer.name(lin, &mut mode, ch.zero);
-        if let Some(lu) = &left {
-            let mut unit = DVector::from_element(e.vectors.nrows(), Complex64::new(0.0, 0.0));
-            unit[idx] = Complex64::new(1.0, 0.0);
+        if let Some((lu, b, cols)) = &left {
+            let col = cols[idx];
+            let mut unit = DVector::from_element(b.nrows(), Complex64::new(0.0, 0.0));
+            unit[col] = Complex64::new(1.0, 0.0);
             if let Some(w) = lu
                 .solve(&unit)
                 .filter(|w| w.iter().all(|z| z.re.is_finite() && z.im.is_finite()))
             {
-                let p: Vec<f64> = (0..w.len()).map(|i| (w[i] * e.vectors[(i, idx)]).norm()).collect();
+                let p: Vec<f64> = (0..w.len()).map(|i| (w[i] * b[(i, col)]).norm()).collect();
                 let total: f64 = p.iter().sum();
                 if total > 0.0 {
                     let share = |w: &str| {
