@@ -148,16 +148,9 @@ pub fn run(a: &Args) -> Result<(), String> {
                 let rows: Vec<Vec<String>> = pts
                     .iter()
                     .flat_map(|pt| {
-                        mode_table::rim_rows(&pt.modes).into_iter().map(|row| {
-                            [
-                                num(pt.f_grid),
-                                num(pt.speed_rad_s),
-                                num(pt.speed_rad_s * 30.0 / std::f64::consts::PI),
-                            ]
+                        mode_table::rim_rows(&pt.modes)
                             .into_iter()
-                            .chain(row)
-                            .collect()
-                        })
+                            .map(|row| at_point(pt.f_grid, pt.speed_rad_s, row))
                     })
                     .collect();
                 print_csv(&csv_header(), &rows);
@@ -200,12 +193,11 @@ pub fn run(a: &Args) -> Result<(), String> {
                         })
                         .collect(),
                 );
-                rows.extend(mode_table::rigid_rows(&ms).into_iter().map(|row| {
-                    [num(f), num(omega), num(omega * 30.0 / std::f64::consts::PI)]
+                rows.extend(
+                    mode_table::rigid_rows(&ms)
                         .into_iter()
-                        .chain(row)
-                        .collect()
-                }));
+                        .map(|row| at_point(f, omega, row)),
+                );
                 pts.push(serde_json::json!({"f_grid": f, "speed_rad_s": omega, "modes": mode_table::rigid_json(&ms)}));
             }
             if let Some(path) = &a.m.plot {
@@ -255,6 +247,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// A mode row of the sweep's table behind its point: f_grid [Hz], speed [rad/s] and [rpm].
+fn at_point(f_grid: f64, omega: f64, row: Vec<String>) -> Vec<String> {
+    [num(f_grid), num(omega), num(omega * 30.0 / std::f64::consts::PI)]
+        .into_iter()
+        .chain(row)
+        .collect()
 }
 
 /// Grid frequencies of the sweep (evenly spaced, ends included).
@@ -308,12 +308,7 @@ fn linearised_grid_sweep(a: &Args, r: &Resolved) -> Result<(), String> {
                 })
                 .collect::<Vec<_>>(),
         );
-        rows.extend(mode_table::rows(&ms).into_iter().map(|row| {
-            [num(f), num(omega), num(omega * 30.0 / std::f64::consts::PI)]
-                .into_iter()
-                .chain(row)
-                .collect::<Vec<_>>()
-        }));
+        rows.extend(mode_table::rows(&ms).into_iter().map(|row| at_point(f, omega, row)));
         pts.push(serde_json::json!({"f_grid": f, "speed_rad_s": omega, "modes": mode_table::json(&ms)}));
     }
     if let Some(path) = &a.m.plot {
