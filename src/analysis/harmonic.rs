@@ -24,9 +24,11 @@
 //! k ± 1, so the equations' harmonics are solved up to K + 1.
 //!
 //! Exact for linear laws (then z(τ) is the settled time-domain orbit); for nonlinear laws (the
-//! films of tilting pads, the Maxwell stress) the error is of second order in the amplitude of
-//! the motion about z₀, and of the coupling of that motion with the Θ-dependence of the tangent
-//! (the periodic part of the Jacobian, which the harmonic balance and Floquet analysis keep).
+//! films of tilting pads, the Maxwell stress) the error is of higher order in the amplitude of
+//! the motion about z₀ (the films' forces about a centred journal are odd in the displacement:
+//! a cubic error, a relative difference of second order, docs/analysis.md), with the coupling
+//! of that motion with the Θ-dependence of the tangent (the periodic part of the Jacobian,
+//! which the harmonic balance and Floquet analysis keep). `nonlinear_residual` measures it.
 
 use super::linear::{AnalysisError, LinearSystem};
 use super::operating::{About, Linearised, Prepared};
