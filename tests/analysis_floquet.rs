@@ -7,6 +7,9 @@
 //! (two runs of `MachineSim::step`, perturbed and unperturbed, `analysis::decay::orbit_decay`)
 //! within 1 %.
 
+mod analysis_support;
+
+use analysis_support::least_damped;
 use hydrogenerator::analysis::decay::{left_eigenvector, orbit_decay};
 use hydrogenerator::analysis::floquet::{floquet, FloquetOptions};
 use hydrogenerator::analysis::modal::Mode;
@@ -23,18 +26,6 @@ fn prepared(name: &str, sets: &[(&str, f64)]) -> Prepared {
         v.set(k, *x);
     }
     Prepared::new(&m, &v, &Inputs::default()).unwrap()
-}
-
-/// The oscillating structural modes, least damped first.
-fn least_damped(ms: &[Mode], count: usize) -> Vec<Mode> {
-    let mut osc: Vec<Mode> = ms
-        .iter()
-        .filter(|m| !m.overdamped && !m.neutral && m.frequency_hz > 1e-3 && m.kind != "rigid_body")
-        .cloned()
-        .collect();
-    osc.sort_by(|a, b| a.damping_ratio.total_cmp(&b.damping_ratio));
-    osc.truncate(count);
-    osc
 }
 
 /// The trapezoidal rule's multiplier of one sub-step h for the exponent λ: (1 + λh/2)/(1 − λh/2).
@@ -299,4 +290,113 @@ fn modes_floquet_json_adds_the_floquet_data_beside_the_modes() {
     }
     assert!(v["floquet"]["spectral_radius"].as_f64().unwrap() < 1.0);
     assert!(v["floquet"]["unresolved_multipliers"].as_u64().unwrap() > 0);
+}
+
+/// Forward and backward content |u + iw|², |u − iw|² of the stator-frame pair (u, w) of a shape.
+fn circular(v: &nalgebra::DVector<Complex64>, u: usize, w: usize, sign: f64) -> (f64, f64) {
+    let i = Complex64::new(0.0, 1.0);
+    let (a, b) = (v[u], v[w] * sign);
+    ((a + i * b).norm_sqr(), (a - i * b).norm_sqr())
+}
+
+#[test]
+fn floquet_labels_come_from_the_dominant_harmonic() {
+    // The Paper A rig with its unbalance: a Floquet mode is named from its own periodic factor,
+    // the dominant harmonic's coefficients P_k of p(t) (the motion's strongest line), not from
+    // the monodromy's eigenvector (the state at phase 0). A real multiplier has a real
+    // eigenvector, whose circular components are equal: read from it, the 25 Hz mode was
+    // "translation none"; its line e^{(λ₀ + iω)t} P_1 whirls.
+    let mut p = prepared("paper_a_rig", &[]);
+    let f = floquet(
+        &mut p,
+        FloquetOptions {
+            harmonics: 16,
+            steps_per_period: None,
+        },
+    )
+    .unwrap();
+    let (fm, data) = f.modes(&mut p).unwrap();
+    let mut real_multiplier = 0;
+    for (md, fd) in fm.iter().zip(&data) {
+        let j = f.index_of(md);
+        let conj = (f.exponents[j] - md.eigenvalue()).norm() > (f.exponents[j].conj() - md.eigenvalue()).norm();
+        let pk = f.harmonic_vectors[j]
+            .as_ref()
+            .expect("a resolved mode has its dominant harmonic");
+        let pk = if conj { pk.map(|z| z.conj()) } else { pk.clone() };
+        let v = f.vectors.column(j).into_owned();
+        let (pair, sign) = match md.kind.as_str() {
+            "translation" => ((0, 1), 1.0),
+            "tilt" => ((3, 2), -1.0),
+            other => panic!("the rig's resolved modes are rotor modes, not {other}"),
+        };
+        let (fw, bw) = circular(&pk, pair.0, pair.1, sign);
+        let (vf, vb) = circular(&v, pair.0, pair.1, sign);
+        println!(
+            "  {:12} {:9} {:9.5} Hz branch {} (share {:.3}): dominant harmonic forward/backward {:.4}, monodromy eigenvector {:.4}",
+            md.kind,
+            md.whirl,
+            md.frequency_hz,
+            fd.branch,
+            fd.dominant_share,
+            fw / bw,
+            vf / vb
+        );
+        assert_ne!(md.whirl, "none", "{} at {} Hz", md.kind, md.frequency_hz);
+        assert_eq!(md.whirl, if fw > bw { "forward" } else { "backward" });
+        if fd.multiplier_im.abs() <= 1e-12 * fd.multiplier_abs {
+            real_multiplier += 1;
+            // the old rule's reading: no direction in a real vector
+            assert!((vf / vb - 1.0).abs() < 1e-9, "{vf} {vb}");
+            assert!((fw / bw - 1.0).abs() > 0.1, "{fw} {bw}");
+        }
+    }
+    assert!(
+        real_multiplier >= 1,
+        "the rig's orbit has a real multiplier among the resolved ones"
+    );
+}
+
+#[test]
+fn floquet_modes_of_the_windings_with_unresolved_multipliers() {
+    // The G2 machine on heavily damped bearings (c = 1e8 N s/m): its lateral modes decay by
+    // more than 1e6 within a revolution (unresolved), so the listed exponents are a part of the
+    // monodromy's spectrum. The windings' modes are named by participation from the left
+    // eigenvectors of the whole basis (a part alone has none: the naming once failed on it),
+    // as the static point names them.
+    let sets = [("bearing.c_a", 1e8), ("bearing.c_b", 1e8)];
+    let mut p = prepared("krangfors_g2", &sets);
+    let st = p.linearise(About::Static).unwrap();
+    let statics = p.modes_of(&st).unwrap();
+    let f = floquet(
+        &mut p,
+        FloquetOptions {
+            harmonics: 4,
+            steps_per_period: None,
+        },
+    )
+    .unwrap();
+    let unresolved = f.resolved.iter().filter(|r| !**r).count();
+    assert!(
+        unresolved > 0,
+        "every multiplier resolved: the case does not test a partial spectrum"
+    );
+    let (fm, _) = f.modes(&mut p).unwrap();
+    let windings = ["field_winding", "d_damper", "q_damper", "electromechanical"];
+    let kinds = |ms: &[Mode]| -> Vec<String> {
+        let mut k: Vec<String> = ms
+            .iter()
+            .filter(|m| windings.contains(&m.kind.as_str()))
+            .map(|m| m.kind.clone())
+            .collect();
+        k.sort();
+        k
+    };
+    println!(
+        "{unresolved} unresolved; Floquet {:?}, static {:?}",
+        kinds(&fm),
+        kinds(&statics)
+    );
+    assert_eq!(kinds(&fm), kinds(&statics));
+    assert_eq!(kinds(&fm).len(), 4);
 }
