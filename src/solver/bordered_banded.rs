@@ -423,21 +423,40 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         self.band.iter().filter(|row| row[KL].real() < 0.0).count() + self.s_sym_neg
     }
 
+    /// Forward and back substitution with the band LU, each row's terms in column order; the
+    /// rows with a full window (all but the first and last KL) in fixed-length loops.
     fn band_solve(&self, x: &mut [T]) {
         let m = self.band.len();
+        assert_eq!(x.len(), m, "band_solve: length");
         for i in 0..m {
+            let row = &self.band[i];
             let mut s = x[i];
-            for k in i.saturating_sub(KL)..i {
-                s -= self.band[i][k + KL - i] * x[k];
+            if i >= KL {
+                let w: &[T; KL] = x[i - KL..i].try_into().expect("KL values");
+                for t in 0..KL {
+                    s -= row[t] * w[t];
+                }
+            } else {
+                for k in 0..i {
+                    s -= row[k + KL - i] * x[k];
+                }
             }
             x[i] = s;
         }
         for i in (0..m).rev() {
+            let row = &self.band[i];
             let mut s = x[i];
-            for j in (i + 1)..(i + KL + 1).min(m) {
-                s -= self.band[i][j + KL - i] * x[j];
+            if i + KL < m {
+                let w: &[T; KL] = x[i + 1..i + 1 + KL].try_into().expect("KL values");
+                for t in 0..KL {
+                    s -= row[KL + 1 + t] * w[t];
+                }
+            } else {
+                for j in (i + 1)..m {
+                    s -= row[j + KL - i] * x[j];
+                }
             }
-            x[i] = s / self.band[i][KL];
+            x[i] = s / row[KL];
         }
     }
 

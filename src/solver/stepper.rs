@@ -630,6 +630,63 @@ pub fn converged(dx: &DVector<f64>, x: &DVector<f64>, n: usize, slot: Option<usi
     structure && pass(amax(&dx[n..]), amax(&x[n..]))
 }
 
+/// The largest correction and unknown of each group of [`converged`] (structure, rotor slot,
+/// first-order states), taken while the correction is applied.
+struct GroupMax {
+    d: [f64; 3],
+    x: [f64; 3],
+    finite: bool,
+}
+
+impl GroupMax {
+    /// x ← x − dx, group by group.
+    fn update(x: &mut [f64], dx: &[f64], n: usize, slot: Option<usize>) -> Self {
+        let len = x.len();
+        let mut g = GroupMax {
+            d: [0.0; 3],
+            x: [0.0; 3],
+            finite: true,
+        };
+        let mut apply = |group: usize, lo: usize, hi: usize| {
+            let (mut dm, mut xm) = (g.d[group], g.x[group]);
+            for (xi, di) in x[lo..hi].iter_mut().zip(&dx[lo..hi]) {
+                *xi -= di;
+                dm = dm.max(di.abs());
+                xm = xm.max(xi.abs());
+                g.finite &= xi.is_finite();
+            }
+            g.d[group] = dm;
+            g.x[group] = xm;
+        };
+        match slot {
+            Some(k) if k < n => {
+                apply(0, 0, k);
+                apply(1, k, k + 1);
+                apply(0, k + 1, n);
+            }
+            _ => apply(0, 0, n),
+        }
+        apply(2, n, len);
+        g
+    }
+
+    /// The largest correction.
+    fn size(&self) -> f64 {
+        self.d[0].max(self.d[1]).max(self.d[2])
+    }
+
+    /// The largest unknown.
+    fn unknown(&self) -> f64 {
+        self.x[0].max(self.x[1]).max(self.x[2])
+    }
+
+    /// The test of [`converged`] on these maxima.
+    fn converged(&self) -> bool {
+        let pass = |d: f64, s: f64| d <= limits::NEWTON_RTOL * s + limits::NEWTON_ATOL;
+        (0..3).all(|i| pass(self.d[i], self.x[i]))
+    }
+}
+
 impl Stepper {
     pub fn new(rho_inf: f64, policy: Refactorisation) -> Self {
         Stepper {
@@ -803,12 +860,21 @@ impl Stepper {
         let p = p.as_mut().expect("sized");
         // the parts of the intermediate point independent of the unknowns (predictors)
         let af = g.alpha_f;
-        for i in 0..n {
-            let (q0, v0, a0) = (s.x.q[i], s.x.v[i], s.x.a[i]);
-            qf0[i] = q0 + (v0 * h + a0 * (h * h * (0.5 - g.beta))) * (1.0 - af);
-            vf0[i] = v0 + a0 * (h * (1.0 - g.gamma) * (1.0 - af));
-            am0[i] = a0 * g.alpha_m;
-            x[i] = a0;
+        {
+            let (sq, sv, sa) = (&s.x.q.as_slice()[..n], &s.x.v.as_slice()[..n], &s.x.a.as_slice()[..n]);
+            let (qf0, vf0, am0, xs) = (
+                &mut qf0.as_mut_slice()[..n],
+                &mut vf0.as_mut_slice()[..n],
+                &mut am0.as_mut_slice()[..n],
+                &mut x.as_mut_slice()[..n],
+            );
+            for i in 0..n {
+                let (q0, v0, a0) = (sq[i], sv[i], sa[i]);
+                qf0[i] = q0 + (v0 * h + a0 * (h * h * (0.5 - g.beta))) * (1.0 - af);
+                vf0[i] = v0 + a0 * (h * (1.0 - g.gamma) * (1.0 - af));
+                am0[i] = a0 * g.alpha_m;
+                xs[i] = a0;
+            }
         }
         for i in 0..m {
             yf0[i] = s.y[i] + s.yd[i] * (f.alpha_f * h * (1.0 - f.gamma));
@@ -822,11 +888,22 @@ impl Stepper {
             p.t = tf;
             p.omega_ref = w;
             p.u = u;
+            let (xs, qf0, vf0, am0) = (
+                &x.as_slice()[..n],
+                &qf0.as_slice()[..n],
+                &vf0.as_slice()[..n],
+                &am0.as_slice()[..n],
+            );
+            let (pq, pv, pa) = (
+                &mut p.q.as_mut_slice()[..n],
+                &mut p.v.as_mut_slice()[..n],
+                &mut p.a.as_mut_slice()[..n],
+            );
             for i in 0..n {
-                let a1 = x[i];
-                p.q[i] = qf0[i] + a1 * c.q;
-                p.v[i] = vf0[i] + a1 * c.v;
-                p.a[i] = am0[i] + a1 * c.a;
+                let a1 = xs[i];
+                pq[i] = qf0[i] + a1 * c.q;
+                pv[i] = vf0[i] + a1 * c.v;
+                pa[i] = am0[i] + a1 * c.a;
             }
             for i in 0..m {
                 let yd1 = x[n + i];
@@ -875,23 +952,19 @@ impl Stepper {
             }
             sys.solve_in_place(r)?;
             let dx = &*r;
-            let mut size: f64 = 0.0;
-            let mut finite = true;
-            for i in 0..n + m {
-                x[i] -= dx[i];
-                size = size.max(dx[i].abs());
-                finite &= x[i].is_finite();
-            }
+            // x ← x − dx with the largest correction and unknown of each group of the
+            // convergence test ([`converged`]) in the same pass
+            let groups = GroupMax::update(x.as_mut_slice(), dx.as_slice(), n, slot);
+            let (size, xmax, finite) = (groups.size(), groups.unknown(), groups.finite);
             self.stats.iterations += 1;
             self.stats.last_iterations = it;
             iterations = it;
             if !finite {
                 return Err("integration failed: the state became non-finite".into());
             }
-            let xmax = x.amax();
             let stagnates =
                 it > 1 && size > 0.5 * last && size <= limits::NEWTON_STAGNATION * xmax + 10.0 * limits::NEWTON_ATOL;
-            if converged(dx, x, n, slot) || stagnates {
+            if groups.converged() || stagnates {
                 done = true;
                 break;
             }
@@ -916,11 +989,25 @@ impl Stepper {
         self.stats.substeps += 1;
         // the Newmark and first-order updates into `next`
         next.t = s.t + h;
-        for i in 0..n {
-            let (q0, v0, a0, a1) = (s.x.q[i], s.x.v[i], s.x.a[i], x[i]);
-            next.x.q[i] = q0 + v0 * h + (a0 * (0.5 - g.beta) + a1 * g.beta) * (h * h);
-            next.x.v[i] = v0 + (a0 * (1.0 - g.gamma) + a1 * g.gamma) * h;
-            next.x.a[i] = a1;
+        {
+            let (sq, sv, sa, xs) = (
+                &s.x.q.as_slice()[..n],
+                &s.x.v.as_slice()[..n],
+                &s.x.a.as_slice()[..n],
+                &x.as_slice()[..n],
+            );
+            let Kinematics { q: nq, v: nv, a: na } = &mut next.x;
+            let (nq, nv, na) = (
+                &mut nq.as_mut_slice()[..n],
+                &mut nv.as_mut_slice()[..n],
+                &mut na.as_mut_slice()[..n],
+            );
+            for i in 0..n {
+                let (q0, v0, a0, a1) = (sq[i], sv[i], sa[i], xs[i]);
+                nq[i] = q0 + v0 * h + (a0 * (0.5 - g.beta) + a1 * g.beta) * (h * h);
+                nv[i] = v0 + (a0 * (1.0 - g.gamma) + a1 * g.gamma) * h;
+                na[i] = a1;
+            }
         }
         for i in 0..m {
             let yd1 = x[n + i];

@@ -79,6 +79,7 @@ use super::pole::polar_basis;
 use super::{dof, magnetic, RimError, RimModel, RimParams};
 use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::solver::bordered_banded::{BorderedLu, RingArrow, SingularError};
+use crate::solver::ring_kernel::{PackedRing, RingOut, RingVec, SparseRing};
 use nalgebra::DVector;
 use num_complex::Complex64;
 
@@ -218,6 +219,36 @@ pub struct SpeedModel {
     pub k_mag1: RingArrow<f64>,
     pub f_mag1: DVector<f64>,
     pub harmonics1: Vec<(i32, DVector<Complex64>)>,
+    /// The matrices of the residual and the energy ledger repacked for their products
+    /// ([`crate::solver::ring_kernel`]), built with them in [`SpeedModel::new`] (the matrices
+    /// above are not changed afterwards).
+    packed: Packed,
+}
+
+/// [`SpeedModel`]'s constant matrices in the layouts of their products.
+#[derive(Clone, Debug)]
+struct Packed {
+    m: PackedRing,
+    gyro: PackedRing,
+    m_cent: PackedRing,
+    k: PackedRing,
+    c_struct: PackedRing,
+    /// K_m,1 has a few entries per node (radial springs and their hub coupling).
+    k_mag1: SparseRing,
+}
+
+/// The gathered vectors and the products of [`SpeedModel::residual_into`].
+#[derive(Clone, Debug, Default)]
+struct RingWork {
+    q: RingVec,
+    v: RingVec,
+    a: RingVec,
+    kq: RingOut,
+    gq: RingOut,
+    mq: RingOut,
+    cv: RingOut,
+    gv: RingOut,
+    ma: RingOut,
 }
 
 /// Work vectors of the speed model's residual and energy functions, kept by the caller so that
@@ -225,27 +256,24 @@ pub struct SpeedModel {
 /// outlive a call.
 #[derive(Clone, Debug, Default)]
 pub struct SpeedWork {
-    gu: DVector<f64>,
     mq: DVector<f64>,
     e_gu: DVector<f64>,
     fc_mq: DVector<f64>,
     t0: DVector<f64>,
     t1: DVector<f64>,
-    t2: DVector<f64>,
     t3: DVector<f64>,
+    ring: Box<RingWork>,
 }
 
 impl SpeedWork {
     /// Size every vector to n (allocates only when the size changes).
     fn size(&mut self, n: usize) {
         for v in [
-            &mut self.gu,
             &mut self.mq,
             &mut self.e_gu,
             &mut self.fc_mq,
             &mut self.t0,
             &mut self.t1,
-            &mut self.t2,
             &mut self.t3,
         ] {
             if v.len() != n {
@@ -348,6 +376,14 @@ impl SpeedModel {
             .map(|(s, f)| (*s, f * Complex64::new(e2, 0.0)))
             .collect();
         let f_mag1 = magnetic::constant_force(p);
+        let packed = Packed {
+            m: PackedRing::new(&m),
+            gyro: PackedRing::new(&model.gyro),
+            m_cent: PackedRing::new(&m_cent),
+            k: PackedRing::new(&k),
+            c_struct: PackedRing::new(&c_struct),
+            k_mag1: SparseRing::new(&k_mag),
+        };
         Ok(SpeedModel {
             nr: model.nr,
             excitation,
@@ -370,6 +406,7 @@ impl SpeedModel {
             k_mag1: k_mag,
             f_mag1,
             harmonics1,
+            packed,
         })
     }
 
@@ -406,7 +443,7 @@ impl SpeedModel {
 
     /// w̄ = (1/n) Σ w_j: the mean pole-face lead relative to the hub [m] for the vector x.
     pub fn mean_face(&self, x: &DVector<f64>) -> f64 {
-        self.poles.iter().map(|g| self.face(x, g)).sum::<f64>() / self.poles.len() as f64
+        self.poles.iter().map(|g| self.face(x.as_slice(), g)).sum::<f64>() / self.poles.len() as f64
     }
 
     /// Number of poles.
@@ -415,13 +452,17 @@ impl SpeedModel {
     }
 
     /// w_j = v_j + d_f ψ_j of pole j for the vector x (displacement or velocity).
-    fn face(&self, x: &DVector<f64>, g: &PoleGeom) -> f64 {
+    #[inline]
+    fn face(&self, x: &[f64], g: &PoleGeom) -> f64 {
         x[dof::v(g.node)] + self.face_offset * x[dof::psi(g.node)]
     }
 
     fn pole_forces(&self, q: &DVector<f64>, v: &DVector<f64>, d: &Drive) -> Vec<PoleForce> {
         let law = self.pole_force_law(q, d);
-        self.poles.iter().map(|g| self.pole_force(q, v, g, &law)).collect()
+        self.poles
+            .iter()
+            .map(|g| self.pole_force(q.as_slice(), v.as_slice(), g, &law))
+            .collect()
     }
 
     /// What the tangential force of every pole needs at (q, d): `None` with no tangential
@@ -433,7 +474,7 @@ impl SpeedModel {
 
     /// The tangential force on pole g ([`SpeedModel::pole_force_law`] of the point in `law`).
     #[inline]
-    fn pole_force(&self, q: &DVector<f64>, v: &DVector<f64>, g: &PoleGeom, law: &Option<(f64, Drive)>) -> PoleForce {
+    fn pole_force(&self, q: &[f64], v: &[f64], g: &PoleGeom, law: &Option<(f64, Drive)>) -> PoleForce {
         let Some((psi, d)) = law else {
             return PoleForce::default();
         };
@@ -466,7 +507,7 @@ impl SpeedModel {
     /// Mean electrical load angle p·(1/n)Σδ_j [rad], ψ reduced to one pole pitch.
     pub fn load_angle(&self, q: &DVector<f64>) -> f64 {
         let pp = self.pole_law.pole_pairs;
-        let mean = self.poles.iter().map(|g| self.face(q, g)).sum::<f64>() / self.poles.len() as f64;
+        let mean = self.poles.iter().map(|g| self.face(q.as_slice(), g)).sum::<f64>() / self.poles.len() as f64;
         pp * (wrap_lead(q[SLOT], pp) + mean / self.face_radius)
     }
 
@@ -514,26 +555,65 @@ impl SpeedModel {
         let omega = d.omega_s + v[SLOT];
         let domega = a[SLOT];
         let SpeedWork {
-            gu,
             mq,
             e_gu,
             fc_mq,
             t0,
             t1,
-            t2,
             t3,
+            ring,
+            ..
         } = w;
-        self.gyro.mul_into(q.as_slice(), gu.as_mut_slice());
-        self.m_cent.mul_into(q.as_slice(), mq.as_mut_slice());
-        self.m.mul_into(a.as_slice(), r);
-        self.c_struct.mul_into(v.as_slice(), t0.as_mut_slice());
-        self.k.mul_into(q.as_slice(), t1.as_mut_slice());
-        self.gyro.mul_into(v.as_slice(), t2.as_mut_slice());
+        let pk = &self.packed;
+        let nr = self.nr;
+        ring.q.gather(q.as_slice(), nr);
+        ring.v.gather(v.as_slice(), nr);
+        ring.a.gather(a.as_slice(), nr);
+        pk.gyro.mul_vec(&ring.q, &mut ring.gq);
+        pk.m_cent.mul_vec(&ring.q, &mut ring.mq);
+        pk.k.mul_vec(&ring.q, &mut ring.kq);
+        pk.c_struct.mul_vec(&ring.v, &mut ring.cv);
+        pk.gyro.mul_vec(&ring.v, &mut ring.gv);
+        pk.m.mul_vec(&ring.a, &mut ring.ma);
         let (w2, o2) = (2.0 * omega, omega * omega);
-        for i in 0..n {
-            e_gu[i] = self.e0[i] + gu[i];
-            fc_mq[i] = self.f_c[i] + mq[i];
-            r[i] = r[i] + t0[i] + t1[i] + e_gu[i] * domega + t2[i] * w2 - fc_mq[i] * o2 - self.f_mag[i];
+        let RingWork {
+            kq,
+            gq,
+            mq: mqr,
+            cv,
+            gv,
+            ma,
+            ..
+        } = &**ring;
+        // R = M a + C v + K q + Ω̇(e₀ + G q) + 2Ω G v − Ω²(f_c + M̃ q) − F_m, row i from the
+        // products' hub part (i < 3) or node (i − 3)/3, DOF (i − 3) % 3
+        {
+            let (mq, e_gu, fc_mq) = (
+                &mut mq.as_mut_slice()[..n],
+                &mut e_gu.as_mut_slice()[..n],
+                &mut fc_mq.as_mut_slice()[..n],
+            );
+            let (e0, f_c, f_mag) = (
+                &self.e0.as_slice()[..n],
+                &self.f_c.as_slice()[..n],
+                &self.f_mag.as_slice()[..n],
+            );
+            let mut row = |i: usize, [ma, cv, kq, gq, gv, mqi]: [f64; 6]| {
+                mq[i] = mqi;
+                e_gu[i] = e0[i] + gq;
+                fc_mq[i] = f_c[i] + mqi;
+                r[i] = ma + cv + kq + e_gu[i] * domega + gv * w2 - fc_mq[i] * o2 - f_mag[i];
+            };
+            for h in 0..3 {
+                row(h, [ma.hub[h], cv.hub[h], kq.hub[h], gq.hub[h], gv.hub[h], mqr.hub[h]]);
+            }
+            let outs = [ma, cv, kq, gq, gv, mqr];
+            for c in 0..3 {
+                let [o0, o1, o2, o3, o4, o5] = outs.map(|o| &o.c[c][..nr]);
+                for j in 0..nr {
+                    row(3 + 3 * j + c, [o0[j], o1[j], o2[j], o3[j], o4[j], o5[j]]);
+                }
+            }
         }
         let c = self.bearing_c;
         let (x, y, xd, yd) = (q[dof::XI], q[dof::ETA], v[dof::XI], v[dof::ETA]);
@@ -552,7 +632,7 @@ impl SpeedModel {
         let rp = self.face_radius;
         let law = self.pole_force_law(q, d);
         for g in &self.poles {
-            let pf = self.pole_force(q, v, g, &law);
+            let pf = self.pole_force(q.as_slice(), v.as_slice(), g, &law);
             r[dof::v(g.node)] -= pf.f;
             r[dof::psi(g.node)] -= self.face_offset * pf.f;
             r[dof::XI] -= pf.f * g.et[0];
@@ -642,7 +722,7 @@ impl SpeedModel {
     /// [`SpeedModel::pull_potential`] with the work vectors `w` (no allocation once sized).
     pub fn pull_potential_with(&self, q: &DVector<f64>, theta: f64, w: &mut SpeedWork) -> f64 {
         w.size(self.ndof());
-        let (u, ku) = (&mut w.t0, &mut w.t1);
+        let u = &mut w.t0;
         u.copy_from(q);
         u[SLOT] = 0.0;
         let mut fs = 0.0;
@@ -650,8 +730,7 @@ impl SpeedModel {
             let e = Complex64::from_polar(1.0, *s as f64 * theta);
             fs += (0..u.len()).map(|i| (fh[i] * e).re * u[i]).sum::<f64>();
         }
-        self.k_mag1.mul_into(u.as_slice(), ku.as_mut_slice());
-        0.5 * u.dot(ku) - self.f_mag1.dot(u) - fs
+        0.5 * self.packed.k_mag1.quadratic_form(u.as_slice()) - self.f_mag1.dot(u) - fs
     }
 
     /// Add coef·(row pattern)(column pattern)ᵀ of pole g: rows v_j, ψ_j, hub ê_θ, slot R_p;
@@ -825,14 +904,17 @@ impl SpeedModel {
         u_dot[SLOT] = 0.0;
         let (x, y) = (q[dof::XI], q[dof::ETA]);
         let (ax, ay) = (v[dof::XI] - omega * y, v[dof::ETA] + omega * x);
-        self.c_struct.mul_into(u_dot.as_slice(), cu.as_mut_slice());
+        let ring = &mut *w.ring;
+        ring.v.gather(u_dot.as_slice(), self.nr);
+        self.packed.c_struct.mul_vec(&ring.v, &mut ring.cv);
+        ring.cv.scatter(cu.as_mut_slice());
         let dissipated = u_dot.dot(cu) + self.bearing_c * (ax * ax + ay * ay);
         let law = self.pole_force_law(q, d);
         let (mut sum_f, mut deformation) = (-0.0, -0.0);
         for g in &self.poles {
-            let pf = self.pole_force(q, v, g, &law);
+            let pf = self.pole_force(q.as_slice(), v.as_slice(), g, &law);
             sum_f += pf.f;
-            deformation += pf.f * (self.face(v, g) + g.et[0] * v[dof::XI] + g.et[1] * v[dof::ETA]);
+            deformation += pf.f * (self.face(v.as_slice(), g) + g.et[0] * v[dof::XI] + g.et[1] * v[dof::ETA]);
         }
         let t_el = -self.face_radius * sum_f;
         Powers {
