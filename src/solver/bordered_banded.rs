@@ -491,12 +491,16 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         }
         let x2 = self.s_lu.solve(&r2).expect("Schur complement checked nonsingular");
         border.copy_from_slice(x2.as_slice());
-        // z − Y x₂ column by column of Y (column-major: contiguous), each row's terms
-        // subtracted in p order as ever
-        for (col, xp) in self.y.as_slice().chunks_exact(m).zip(x2.iter()) {
-            for (zq, yq) in z.iter_mut().zip(col) {
-                *zq -= *yq * *xp;
+        // z − Y x₂ in one pass over z, each row's six terms subtracted in p order
+        let (y, xs) = (self.y.as_slice(), x2.as_slice());
+        let cols: [&[T]; 6] = std::array::from_fn(|p| &y[p * m..(p + 1) * m]);
+        let z = &mut z[..m];
+        for q in 0..m {
+            let mut zq = z[q];
+            for p in 0..6 {
+                zq -= cols[p][q] * xs[p];
             }
+            z[q] = zq;
         }
     }
 }

@@ -305,7 +305,12 @@ impl SparseRing {
     /// xᵀA x.
     pub fn quadratic_form(&self, x: &[f64]) -> f64 {
         assert_eq!(x.len(), self.n, "SparseRing::quadratic_form: length");
-        self.entries.iter().fold(0.0, |s, &(r, c, v)| s + x[r] * v * x[c])
+        self.entries.iter().fold(0.0, |s, &(r, c, v)| {
+            // SAFETY: `new` builds every row and column index below n = 3 + 3 n_r, the
+            // matrix's dimension, and x has length n (asserted above).
+            let (xr, xc) = unsafe { (*x.get_unchecked(r), *x.get_unchecked(c)) };
+            s + xr * v * xc
+        })
     }
 }
 

@@ -494,6 +494,33 @@ impl SpeedModel {
         }
     }
 
+    /// `each(g, F_t,g)` for every pole g in order, F_t,g the force of
+    /// [`SpeedModel::pole_force`]: the salient-pole model's case decided once for all poles.
+    #[inline(always)]
+    fn each_pole_force(&self, q: &[f64], v: &[f64], law: &Option<(f64, Drive)>, mut each: impl FnMut(&PoleGeom, f64)) {
+        match law {
+            Some((
+                _,
+                Drive {
+                    electrical: Some(e), ..
+                },
+            )) => {
+                let (rp, n) = (self.face_radius, self.poles.len() as f64);
+                for g in &self.poles {
+                    each(
+                        g,
+                        -(e.torque / n + e.stiffness / rp * (self.face(q, g) - e.w_mean)) / rp,
+                    );
+                }
+            }
+            _ => {
+                for g in &self.poles {
+                    each(g, self.pole_force(q, v, g, law).f);
+                }
+            }
+        }
+    }
+
     /// Tangential magnetic force F_t,j on every pole [N] (zero with the breaker open).
     pub fn tangential_forces(&self, q: &DVector<f64>, v: &DVector<f64>, d: &Drive) -> Vec<f64> {
         self.pole_forces(q, v, d).iter().map(|f| f.f).collect()
@@ -631,14 +658,14 @@ impl SpeedModel {
         }
         let rp = self.face_radius;
         let law = self.pole_force_law(q, d);
-        for g in &self.poles {
-            let pf = self.pole_force(q.as_slice(), v.as_slice(), g, &law);
-            r[dof::v(g.node)] -= pf.f;
-            r[dof::psi(g.node)] -= self.face_offset * pf.f;
-            r[dof::XI] -= pf.f * g.et[0];
-            r[dof::ETA] -= pf.f * g.et[1];
-            tau += rp * pf.f;
-        }
+        let df = self.face_offset;
+        self.each_pole_force(q.as_slice(), v.as_slice(), &law, |g, f| {
+            r[dof::v(g.node)] -= f;
+            r[dof::psi(g.node)] -= df * f;
+            r[dof::XI] -= f * g.et[0];
+            r[dof::ETA] -= f * g.et[1];
+            tau += rp * f;
+        });
         let j = self.j0 + 2.0 * self.f_c.dot(q) + q.dot(mq);
         r[SLOT] = j * domega + e_gu.dot(a) + 2.0 * omega * fc_mq.dot(v) - tau;
         if let Some(ds) = self.pull_change(d) {
@@ -911,11 +938,11 @@ impl SpeedModel {
         let dissipated = u_dot.dot(cu) + self.bearing_c * (ax * ax + ay * ay);
         let law = self.pole_force_law(q, d);
         let (mut sum_f, mut deformation) = (-0.0, -0.0);
-        for g in &self.poles {
-            let pf = self.pole_force(q.as_slice(), v.as_slice(), g, &law);
-            sum_f += pf.f;
-            deformation += pf.f * (self.face(v.as_slice(), g) + g.et[0] * v[dof::XI] + g.et[1] * v[dof::ETA]);
-        }
+        let (vs, hub) = (v.as_slice(), [v[dof::XI], v[dof::ETA]]);
+        self.each_pole_force(q.as_slice(), vs, &law, |g, f| {
+            sum_f += f;
+            deformation += f * (self.face(vs, g) + g.et[0] * hub[0] + g.et[1] * hub[1]);
+        });
         let t_el = -self.face_radius * sum_f;
         Powers {
             hydraulic: d.t_hyd * omega,
