@@ -67,6 +67,14 @@ impl SalientPole {
         }
     }
 
+    /// ∂T_el/∂δ alone, computed as [`SalientPole::jacobian`] computes it (the same value to
+    /// the bit): the one derivative the equations of motion of the rim take from the model.
+    pub fn torque_delta(&self, x: &State, d: &Drive) -> f64 {
+        let c = self.currents(x, d);
+        let omega = d.omega.max(SPEED_FLOOR);
+        self.directional(x, [c.i_d, c.i_q], [0.0; N_STATES], c.di_ddelta).p_gap / omega
+    }
+
     /// All partial derivatives at (x, d).
     pub fn jacobian(&self, x: &State, d: &Drive) -> Jacobian {
         let c = self.currents(x, d);

@@ -102,6 +102,28 @@ impl ElectricalMachine {
         }
     }
 
+    /// The electrical side at state x and inputs t for the forces only: [`ElectricalMachine::
+    /// couple`]'s values (T_el, ∂T_el/∂δ, the pull factor s, the model's evaluation) with every
+    /// other derivative zero (the Jacobian is not formed) — for residuals and powers, never for
+    /// a tangent.
+    pub fn couple_forces(&self, x: &State, t: &Terminal) -> Coupling {
+        let drive = self.drive(t);
+        let eval = self.model.eval(x, &drive);
+        let tb = self.bases.torque();
+        Coupling {
+            drive,
+            eval,
+            torque: tb * eval.torque,
+            torque_delta: tb * self.model.torque_delta(x, &drive),
+            torque_speed: 0.0,
+            torque_x: [0.0; 3],
+            pull: super::pull_factor(t.excitation, eval.flux_sq),
+            pull_delta: 0.0,
+            pull_x: [0.0; 3],
+            jacobian: Default::default(),
+        }
+    }
+
     /// ∂ẋ/∂Ω [pu/s per rad/s] (zero in this model: the stator speed is 1 pu; kept for the
     /// tangent's completeness).
     pub fn rates_speed(c: &Coupling, bases: &Bases) -> State {

@@ -471,7 +471,7 @@ impl RimSim {
     /// The powers and the pull state at the current state (the ledger's start values).
     fn reset_powers(&mut self) {
         let st = std::mem::take(&mut self.int.state);
-        let (d, c) = self.drive_at(&st.x.q, &st.x.v, &st.y, st.t);
+        let (d, c) = self.drive_forces_at(&st.x.q, &st.x.v, &st.y, st.t);
         self.powers = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
         self.pull = self.pull_state_of(c.as_ref(), &st.x.q, st.theta);
         self.int.state = st;
@@ -559,7 +559,7 @@ impl Dynamics for RimSim {
     /// The residual without allocation (the nonlinear laws' state force aside): the speed
     /// model's equations with the work vectors of the simulation, the electrical rows.
     fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
-        let (d, c) = self.drive_with(&at.q, &at.v, &at.y, &PathAt::decode(&at.u));
+        let (d, c) = self.drive_forces_with(&at.q, &at.v, &at.y, &PathAt::decode(&at.u));
         let n = self.model.ndof();
         let r = &mut out.as_mut_slice()[..n];
         self.speed
@@ -624,7 +624,7 @@ impl Dynamics for RimSim {
     /// The energy ledger: the powers at the new state, integrated by the trapezoidal rule
     /// (the field's work by ½(V₁₀ + V₁₁)(s₁ − s₀), the same rule in s).
     fn accepted(&mut self, h: f64, _from: &State, to: &State) {
-        let (d, c) = self.drive_at(&to.x.q, &to.x.v, &to.y, to.t);
+        let (d, c) = self.drive_forces_at(&to.x.q, &to.x.v, &to.y, to.t);
         let p1 = self.powers_at(&to.x.q, &to.x.v, to.theta, &d);
         self.ledger.add(h, &self.powers, &p1);
         self.powers = p1;

@@ -79,6 +79,16 @@ impl RingVec {
     pub fn node(&self, k: usize, i: usize) -> f64 {
         self.c[k][i + 1]
     }
+
+    /// xᵀy with y of the same ring (hub first, then DOF by DOF over the nodes).
+    pub fn dot(&self, y: &RingOut) -> f64 {
+        let nr = self.nr;
+        let mut s = (0..3).fold(0.0, |s, k| s + self.hub[k] * y.hub[k]);
+        for (xc, yc) in self.c.iter().zip(&y.c) {
+            s = xc[1..=nr].iter().zip(&yc[..nr]).fold(s, |s, (a, b)| s + a * b);
+        }
+        s
+    }
 }
 
 /// The result of a product by components: hub (3) and per DOF of a node the values of every

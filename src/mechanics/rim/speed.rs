@@ -926,7 +926,7 @@ impl SpeedModel {
     pub fn powers_with(&self, q: &DVector<f64>, v: &DVector<f64>, d: &Drive, w: &mut SpeedWork) -> Powers {
         w.size(self.ndof());
         let omega = d.omega_s + v[SLOT];
-        let (u_dot, cu) = (&mut w.t0, &mut w.t1);
+        let u_dot = &mut w.t0;
         u_dot.copy_from(v);
         u_dot[SLOT] = 0.0;
         let (x, y) = (q[dof::XI], q[dof::ETA]);
@@ -934,8 +934,7 @@ impl SpeedModel {
         let ring = &mut *w.ring;
         ring.v.gather(u_dot.as_slice(), self.nr);
         self.packed.c_struct.mul_vec(&ring.v, &mut ring.cv);
-        ring.cv.scatter(cu.as_mut_slice());
-        let dissipated = u_dot.dot(cu) + self.bearing_c * (ax * ax + ay * ay);
+        let dissipated = ring.v.dot(&ring.cv) + self.bearing_c * (ax * ax + ay * ay);
         let law = self.pole_force_law(q, d);
         let (mut sum_f, mut deformation) = (-0.0, -0.0);
         let (vs, hub) = (v.as_slice(), [v[dof::XI], v[dof::ETA]]);

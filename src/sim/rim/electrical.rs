@@ -95,11 +95,49 @@ impl RimSim {
         })
     }
 
-    /// [`RimSim::coupling_with`] from the mean pole face w̄, the lead ψ and the slip.
-    fn coupling_from(&self, w_mean: f64, psi: f64, slip: f64, y: &DVector<f64>, u: &PathAt) -> Option<Coupling> {
-        self.elec
-            .as_ref()
-            .map(|e| e.machine.couple(&Self::xel(y), &self.terminal(w_mean, psi, slip, u)))
+    /// [`RimSim::coupling_with`] from the mean pole face w̄, the lead ψ and the slip; with
+    /// `forces` only the values of [`crate::electrical::ElectricalMachine::couple_forces`]
+    /// (residuals and powers, not a tangent).
+    fn coupling_from(
+        &self,
+        w_mean: f64,
+        psi: f64,
+        slip: f64,
+        y: &DVector<f64>,
+        u: &PathAt,
+        forces: bool,
+    ) -> Option<Coupling> {
+        self.elec.as_ref().map(|e| {
+            let (x, t) = (Self::xel(y), self.terminal(w_mean, psi, slip, u));
+            if forces {
+                e.machine.couple_forces(&x, &t)
+            } else {
+                e.machine.couple(&x, &t)
+            }
+        })
+    }
+
+    /// The drive of a residual or of the powers at a point with the inputs `u`: the forces of
+    /// [`RimSim::drive_with`] (the same values) without the derivatives only a tangent needs.
+    pub(super) fn drive_forces_with(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        y: &DVector<f64>,
+        u: &PathAt,
+    ) -> (Drive, Option<Coupling>) {
+        self.drive_from_with(self.speed.mean_face(q), q[SLOT], v[SLOT], y, u, true)
+    }
+
+    /// [`RimSim::drive_forces_with`] at a state at time t of the step.
+    pub(super) fn drive_forces_at(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        y: &DVector<f64>,
+        t: f64,
+    ) -> (Drive, Option<Coupling>) {
+        self.drive_forces_with(q, v, y, &self.path.at_time(t))
     }
 
     /// The drive of the speed model at a state at time t of the step.
@@ -136,9 +174,22 @@ impl RimSim {
         y: &DVector<f64>,
         u: &PathAt,
     ) -> (Drive, Option<Coupling>) {
+        self.drive_from_with(w_mean, psi, slip, y, u, false)
+    }
+
+    /// [`RimSim::drive_from`], for the forces only with `forces` ([`RimSim::coupling_from`]).
+    fn drive_from_with(
+        &self,
+        w_mean: f64,
+        psi: f64,
+        slip: f64,
+        y: &DVector<f64>,
+        u: &PathAt,
+        forces: bool,
+    ) -> (Drive, Option<Coupling>) {
         let p = &self.model.p;
         let mut d = Drive::law(p.speed(u.f_grid), u.t_hyd, u.breaker);
-        let c = self.coupling_from(w_mean, psi, slip, y, u);
+        let c = self.coupling_from(w_mean, psi, slip, y, u, forces);
         if let Some(c) = &c {
             let n = self.speed.pole_count() as f64;
             let pp = p.pole_count as f64 / 2.0;
