@@ -332,7 +332,7 @@ mod tests {
     fn sample(nr: usize, hub: bool) -> RingArrow<f64> {
         let mut m = RingArrow::zeros(nr);
         let f = |i: usize, k: usize| ((i * 7 + k * 13) % 17) as f64 - 8.0;
-        m.hh = Matrix3::from_fn(|a, c| f(a, c));
+        m.hh = Matrix3::from_fn(f);
         for i in 0..nr {
             m.d[i] = Matrix3::from_fn(|a, c| f(i, 3 * a + c));
             m.up[i] = Matrix3::from_fn(|a, c| f(i + 1, 3 * a + c + 2));
