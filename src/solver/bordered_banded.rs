@@ -423,21 +423,40 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         self.band.iter().filter(|row| row[KL].real() < 0.0).count() + self.s_sym_neg
     }
 
+    /// Forward and back substitution with the band LU, each row's terms in column order; the
+    /// rows with a full window (all but the first and last KL) in fixed-length loops.
     fn band_solve(&self, x: &mut [T]) {
         let m = self.band.len();
+        assert_eq!(x.len(), m, "band_solve: length");
         for i in 0..m {
+            let row = &self.band[i];
             let mut s = x[i];
-            for k in i.saturating_sub(KL)..i {
-                s -= self.band[i][k + KL - i] * x[k];
+            if i >= KL {
+                let w: &[T; KL] = x[i - KL..i].try_into().expect("KL values");
+                for t in 0..KL {
+                    s -= row[t] * w[t];
+                }
+            } else {
+                for k in 0..i {
+                    s -= row[k + KL - i] * x[k];
+                }
             }
             x[i] = s;
         }
         for i in (0..m).rev() {
+            let row = &self.band[i];
             let mut s = x[i];
-            for j in (i + 1)..(i + KL + 1).min(m) {
-                s -= self.band[i][j + KL - i] * x[j];
+            if i + KL < m {
+                let w: &[T; KL] = x[i + 1..i + 1 + KL].try_into().expect("KL values");
+                for t in 0..KL {
+                    s -= row[KL + 1 + t] * w[t];
+                }
+            } else {
+                for j in (i + 1)..m {
+                    s -= row[j + KL - i] * x[j];
+                }
             }
-            x[i] = s / self.band[i][KL];
+            x[i] = s / row[KL];
         }
     }
 
@@ -472,12 +491,16 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         }
         let x2 = self.s_lu.solve(&r2).expect("Schur complement checked nonsingular");
         border.copy_from_slice(x2.as_slice());
-        // z − Y x₂ column by column of Y (column-major: contiguous), each row's terms
-        // subtracted in p order as ever
-        for (col, xp) in self.y.as_slice().chunks_exact(m).zip(x2.iter()) {
-            for (zq, yq) in z.iter_mut().zip(col) {
-                *zq -= *yq * *xp;
+        // z − Y x₂ in one pass over z, each row's six terms subtracted in p order
+        let (y, xs) = (self.y.as_slice(), x2.as_slice());
+        let cols: [&[T]; 6] = std::array::from_fn(|p| &y[p * m..(p + 1) * m]);
+        let z = &mut z[..m];
+        for q in 0..m {
+            let mut zq = z[q];
+            for p in 0..6 {
+                zq -= cols[p][q] * xs[p];
             }
+            z[q] = zq;
         }
     }
 }
