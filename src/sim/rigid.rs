@@ -200,6 +200,20 @@ impl RigidSim {
             .map(|e| e.machine.couple(&Self::xel(y), &self.terminal(q, v, u)))
     }
 
+    /// [`RigidSim::coupling_with`] for the residual: the forces and the state rates only
+    /// ([`crate::electrical::machine::ElectricalMachine::couple_forces`], no Jacobian: the tangent is built apart).
+    fn coupling_forces_with(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        y: &DVector<f64>,
+        u: &PathAt,
+    ) -> Option<Coupling> {
+        self.elec
+            .as_ref()
+            .map(|e| e.machine.couple_forces(&Self::xel(y), &self.terminal(q, v, u)))
+    }
+
     /// The field the radial pull sees, relative to `magnetic.flux_density`: e (`paper_b`) or
     /// √s (salient pole), at time t of the step.
     fn field(&self, c: Option<&Coupling>, t: f64) -> f64 {
@@ -342,7 +356,7 @@ impl RigidSim {
     fn residual_at(&self, at: &Point, r: &mut DVector<f64>) -> Result<(), String> {
         let (q, v, a, theta) = (&at.q, &at.v, &at.a, at.theta);
         let u = PathAt::decode(&at.u);
-        let c = self.coupling_with(q, v, &at.y, &u);
+        let c = self.coupling_forces_with(q, v, &at.y, &u);
         let omega = self.p.speed(u.f_grid) + v[SLOT];
         let e = Self::field_with(c.as_ref(), &u);
         let e2 = e * e;
