@@ -157,7 +157,7 @@ pub fn free_decay(
         prep.sim
             .step(h, &inputs)
             .map_err(|e| AnalysisError::Residual(format!("free decay: {e}")))?;
-        let eta = eta_of(prep.sim.equations().state_now(), reference.equations().state_now());
+        let eta = eta_of(&prep.sim.equations().state_now(), &reference.equations().state_now());
         if eta.norm() == 0.0 || !eta.norm().is_finite() {
             break;
         }
@@ -280,15 +280,15 @@ pub fn orbit_decay(
     for k in 1..=periods {
         last.clear();
         for _ in 0..steps {
-            last.push(relative(run.equations().state_now(), reference.equations().state_now()));
+            last.push(relative(&run.equations().state_now(), &reference.equations().state_now()));
             reference
                 .step(h, &inputs)
                 .map_err(|e| AnalysisError::Residual(format!("orbit decay, reference run: {e}")))?;
             run.step(h, &inputs)
                 .map_err(|e| AnalysisError::Residual(format!("orbit decay: {e}")))?;
         }
-        let r = reference.equations().state_now().clone();
-        let d = relative(run.equations().state_now(), &r);
+        let r = reference.equations().state_now().into_owned();
+        let d = relative(&run.equations().state_now(), &r);
         let eta = eta_of(&d);
         if eta.norm() == 0.0 || !eta.norm().is_finite() {
             return Err(AnalysisError::Residual(format!(

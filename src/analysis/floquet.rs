@@ -214,7 +214,7 @@ pub fn run_from(
         run.step(h, inputs)
             .map_err(|e| AnalysisError::Residual(format!("Floquet analysis, one period of the time domain: {e}")))?;
     }
-    Ok(run.equations().state_now().clone())
+    Ok(run.equations().state_now().into_owned())
 }
 
 /// `steps` sub-steps of `h` of a copy of `sim` from `start`, the states (q, q̇, y) at every
@@ -235,7 +235,7 @@ pub fn record_from(
     for _ in 0..steps {
         run.step(h, inputs)
             .map_err(|e| AnalysisError::Residual(format!("Floquet analysis, one period of the time domain: {e}")))?;
-        out.push(state_vector(run.equations().state_now()));
+        out.push(state_vector(&run.equations().state_now()));
     }
     Ok(out)
 }

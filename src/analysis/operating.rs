@@ -88,7 +88,7 @@ impl Prepared {
     /// The static operating point (module doc) from the initialised state.
     pub fn static_point(&mut self) -> Result<OperatingPoint, AnalysisError> {
         let sys = self.sim.equations();
-        let start = sys.state_now().clone();
+        let start = sys.state_now().into_owned();
         static_point(sys, &start)
     }
 }
@@ -304,7 +304,7 @@ impl Prepared {
         let h = 2.0 * std::f64::consts::PI / omega / nsamp as f64;
         let mut out = Vec::with_capacity(nsamp);
         for _ in 0..nsamp {
-            out.push(run.equations().state_now().clone());
+            out.push(run.equations().state_now().into_owned());
             run.step(h, &self.inputs).ok()?;
         }
         Some(out)
@@ -318,7 +318,7 @@ impl Prepared {
 
     /// The outputs of the machine at the state `s` (the time domain's output laws).
     pub fn outputs_at(&mut self, s: &State) -> Result<sim::Outputs, AnalysisError> {
-        let saved = self.sim.equations().state_now().clone();
+        let saved = self.sim.equations().state_now().into_owned();
         self.sim
             .equations()
             .replace_state(s.clone())

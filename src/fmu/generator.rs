@@ -625,10 +625,14 @@ impl FmuModel for GeneratorModel {
 /// kept across communication steps (the flexible rim and the rigid 4-DOF machine with the
 /// salient-pole model) is refactorised after a restore under the inputs it was taken at.
 ///
+/// 8: the reduced rim (`rim.reduction = modal`) saves its reduced coordinates z (and the
+/// stepper's linearisation point in them) instead of the physical state T z: its state is the
+/// reduced one (`sim::rim::reduced`).
+///
 /// Changing what any section holds (e.g. a simulation saving more state) bumps this number;
 /// two branches that each bump it merge to one number above both, with both changes listed
 /// here. A new kind of data goes into a new section (a new tag in [`SECTIONS`]).
-const STATE_VERSION: u64 = 7;
+const STATE_VERSION: u64 = 8;
 
 const SECTION_VALUES: &[u8; 4] = b"VALS";
 const SECTION_MACHINE: &[u8; 4] = b"MACH";

@@ -94,7 +94,7 @@ pub struct Reduction {
 /// The equations of a machine simulation and its state, for the analyses.
 pub trait Equations: Dynamics {
     /// The state the stepper advances.
-    fn state_now(&self) -> &State;
+    fn state_now(&self) -> std::borrow::Cow<'_, State>;
     /// Replace the state (t, Θ, q, v, y) at the current inputs; the rates (a, ẏ) are made
     /// consistent.
     fn replace_state(&mut self, s: State) -> Result<(), SimError>;

@@ -828,8 +828,8 @@ impl MachineSim for RigidSim {
 }
 
 impl super::equations::Equations for RigidSim {
-    fn state_now(&self) -> &State {
-        &self.int.state
+    fn state_now(&self) -> std::borrow::Cow<'_, State> {
+        std::borrow::Cow::Borrowed(&self.int.state)
     }
 
     fn replace_state(&mut self, s: State) -> Result<(), SimError> {

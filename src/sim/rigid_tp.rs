@@ -737,8 +737,8 @@ impl MachineSim for RigidTiltingPadSim {
 }
 
 impl super::equations::Equations for RigidTiltingPadSim {
-    fn state_now(&self) -> &State {
-        &self.int.state
+    fn state_now(&self) -> std::borrow::Cow<'_, State> {
+        std::borrow::Cow::Borrowed(&self.int.state)
     }
 
     fn replace_state(&mut self, s: State) -> Result<(), SimError> {

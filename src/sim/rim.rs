@@ -75,6 +75,7 @@ use crate::solver::genalpha::Kinematics;
 use crate::solver::stepper::{Coefficients, Point, PointInputs, Refactorisation};
 use nalgebra::DVector;
 use num_complex::Complex64;
+use std::borrow::Cow;
 
 pub use crate::analysis::rim_modes::max_growth_rate;
 
@@ -301,7 +302,8 @@ impl RimSim {
     /// The outputs at the current state (the active bearing law's forces, the electrical
     /// model's quantities).
     pub fn outputs_now(&self) -> Outputs {
-        let st = &self.int.state;
+        // the reduced rim: the physical state reconstructed at the communication point
+        let st = self.physical_state();
         self.outputs_at_state(&st.x.q, &st.x.v, &st.y, st.theta, st.t)
     }
 
@@ -348,7 +350,9 @@ impl RimSim {
         self.int.stepper.stats()
     }
 
-    /// State (hub-frame displacements; slot 2: lead ψ, slip Ω − ω_s, Ω̇).
+    /// The integrated state (hub-frame displacements; slot 2: lead ψ, slip Ω − ω_s, Ω̇): of
+    /// the reduced rim its reduced coordinates z (hub and slot as physical), of which
+    /// [`RimSim::physical_state`] is the physical state.
     pub fn state(&self) -> &Kinematics {
         &self.int.state.x
     }
@@ -363,12 +367,9 @@ impl RimSim {
 
     /// The drive at the current state.
     fn drive_now(&self) -> Drive {
-        self.drive_now_of(&self.int.state)
-    }
-
-    /// The drive at the state `st` of the current step.
-    fn drive_now_of(&self, st: &State) -> Drive {
-        self.drive_at(&st.x.q, &st.x.v, &st.y, st.t).0
+        let st = &self.int.state;
+        let u = self.path.at_time(st.t);
+        self.drive_from(self.mean_face_now(), st.x.q[SLOT], st.x.v[SLOT], &st.y, &u).0
     }
 
     /// Rotor speed Ω [rad/s].
@@ -390,7 +391,7 @@ impl RimSim {
     /// ([`RimNonlinear::maxwell_energy`]).
     pub fn energy(&self) -> (f64, f64) {
         let ws = self.model.p.speed(self.inputs.f_grid);
-        let st = &self.int.state;
+        let st = &*self.physical_state();
         let d = self.drive_now();
         let maxwell = match self.active_nonlinear() {
             Some(_) => RimNonlinear::maxwell_energy(&self.model.p, &st.x.q, st.theta, self.field_of(&d)),
@@ -408,11 +409,9 @@ impl RimSim {
     }
 
     pub fn angular_momentum(&self) -> f64 {
-        self.speed.angular_momentum(
-            &self.int.state.x.q,
-            &self.int.state.x.v,
-            self.model.p.speed(self.inputs.f_grid),
-        )
+        let st = self.physical_state();
+        self.speed
+            .angular_momentum(&st.x.q, &st.x.v, self.model.p.speed(self.inputs.f_grid))
     }
 
     /// Work integrals since initialisation.
@@ -427,8 +426,10 @@ impl RimSim {
         if q.len() != n || v.len() != n {
             return Err(SimError::State(crate::bytes::BytesError::Length));
         }
-        self.int.state.x.q = q;
-        self.int.state.x.v = v;
+        let mut st = self.physical_state().into_owned();
+        st.x.q = q;
+        st.x.v = v;
+        self.set_physical_state(st);
         self.set_acceleration()?;
         self.reset_powers();
         Ok(())
@@ -470,11 +471,23 @@ impl RimSim {
 
     /// The powers and the pull state at the current state (the ledger's start values).
     fn reset_powers(&mut self) {
-        let st = std::mem::take(&mut self.int.state);
-        let (d, c) = self.drive_at(&st.x.q, &st.x.v, &st.y, st.t);
-        self.powers = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
-        self.pull = self.pull_state_of(c.as_ref(), &st.x.q, st.theta);
-        self.int.state = st;
+        let (pw, pull) = self.powers_now();
+        self.powers = pw;
+        if let Some(pull) = pull {
+            self.pull = pull;
+        }
+    }
+
+    /// Add an accepted sub-step of length h, ending at the powers `p1` and the pull state
+    /// `pull1`, to the ledger (trapezoidal rule; the field's work by ½(V₁₀ + V₁₁)(s₁ − s₀),
+    /// the same rule in s).
+    pub(super) fn account(&mut self, h: f64, p1: Powers, pull1: (f64, f64)) {
+        self.ledger.add(h, &self.powers, &p1);
+        self.powers = p1;
+        if self.elec.is_some() {
+            self.ledger.field += 0.5 * (self.pull.1 + pull1.1) * (pull1.0 - self.pull.0);
+            self.pull = pull1;
+        }
     }
 
     /// The acceleration consistent with (q, q̇): M a = −R(q, q̇, 0) + state force
@@ -626,13 +639,12 @@ impl Dynamics for RimSim {
     fn accepted(&mut self, h: f64, _from: &State, to: &State) {
         let (d, c) = self.drive_at(&to.x.q, &to.x.v, &to.y, to.t);
         let p1 = self.powers_at(&to.x.q, &to.x.v, to.theta, &d);
-        self.ledger.add(h, &self.powers, &p1);
-        self.powers = p1;
-        if self.elec.is_some() {
-            let pull1 = self.pull_state_of(c.as_ref(), &to.x.q, to.theta);
-            self.ledger.field += 0.5 * (self.pull.1 + pull1.1) * (pull1.0 - self.pull.0);
-            self.pull = pull1;
-        }
+        let pull1 = if self.elec.is_some() {
+            self.pull_state_of(c.as_ref(), &to.x.q, to.theta)
+        } else {
+            self.pull
+        };
+        self.account(h, p1, pull1);
     }
 }
 
@@ -648,8 +660,8 @@ impl Integrated for RimSim {
     /// The stepper on the full equations, or on the reduced ones (`sim::rim::reduced`).
     fn advance(&mut self, h: f64) -> Result<(), SimError> {
         let max = self.max_substep();
-        let r = match self.reduction.take() {
-            Some(red) => self.with_reduced(red, |st, sys, z| st.advance(sys, z, h, max)),
+        let r = match self.with_reduced(|st, sys, z| st.advance(sys, z, h, max)) {
+            Some(r) => r,
             None => {
                 let mut int = std::mem::take(&mut self.int);
                 let r = int.stepper.advance(self, &mut int.state, h, max);
@@ -664,10 +676,10 @@ impl Integrated for RimSim {
     }
 
     /// The rates consistent with the state, of the reduced equations when the rim is reduced
-    /// (the state becomes its projection T z).
+    /// (a physical state is projected on T first: z = Pq).
     fn make_consistent(&mut self) -> Result<(), String> {
-        match self.reduction.take() {
-            Some(red) => self.with_reduced(red, |st, sys, z| st.consistent_rates(sys, z)),
+        match self.with_reduced(|st, sys, z| st.consistent_rates(sys, z)) {
+            Some(r) => r,
             None => {
                 let mut int = std::mem::take(&mut self.int);
                 let r = int.stepper.consistent_rates(self, &mut int.state);
@@ -687,7 +699,8 @@ impl MachineSim for RimSim {
         rigid::check_inputs(inputs)?;
         let mut notices = Vec::new();
         let (n, m) = (self.model.ndof(), self.m());
-        self.int.state = State::zeros(n, m);
+        // the start is set up physically; the reduced rim projects it at its consistent start
+        self.set_physical_state(State::zeros(n, m));
         self.int.state.t = t0;
         self.int.state.theta = 0.0;
         self.inputs = *inputs;
@@ -859,7 +872,7 @@ impl MachineSim for RimSim {
                 // the field changes E_fd only; the unmagnetised machine has no magnetic force
                 // at all (the speed model's radial law rebuilt at 0, and back)
                 if (inputs.excitation != 0.0) != was_magnetised {
-                    let st = &self.int.state;
+                    let st = &*self.physical_state();
                     let s = self.coupling(&st.x.q, &st.x.v, &st.y, t).map_or(0.0, |c| c.pull);
                     self.rebuild(s.sqrt(), inputs.f_grid)?;
                     self.set_acceleration()?;
@@ -889,19 +902,21 @@ impl MachineSim for RimSim {
         if let Some(i) = super::arrays::pad_bearing(which) {
             out.clear();
             if let Some(nl) = self.active_nonlinear() {
+                // the hub coordinates: physical in either state
                 let s = &self.int.state;
                 nl.pad_forces(i, &s.x.q, s.theta, self.omega(), out);
             }
             return;
         }
         let d = self.drive_now();
+        let st = self.physical_state();
         super::arrays::rim_array(
             which,
             &self.model,
             &self.speed,
-            &self.int.state.x.q,
-            &self.int.state.x.v,
-            self.int.state.theta,
+            &st.x.q,
+            &st.x.v,
+            st.theta,
             &d,
             self.field_of(&d),
             out,
@@ -909,7 +924,7 @@ impl MachineSim for RimSim {
     }
 
     fn save(&self, w: &mut Writer) {
-        self.int.save(w);
+        self.save_integration(w);
         self.inputs.save(w);
         w.f64(self.speed.omega_ref);
         let l = &self.ledger;
@@ -921,7 +936,8 @@ impl MachineSim for RimSim {
 
     fn load(&mut self, r: &mut Reader) -> Result<(), SimError> {
         let mut int = self.int.clone();
-        int.load(r, self.model.ndof(), self.m())?;
+        // the reduced rim's state is in its reduced coordinates
+        int.load(r, self.state_dofs(), self.m())?;
         let inputs = Inputs::load(r)?;
         let omega_ref = r.f64()?;
         let l = r.f64s()?;
@@ -955,10 +971,10 @@ impl MachineSim for RimSim {
             dissipated: l[3],
             field: l[4],
         };
-        let st = std::mem::take(&mut self.int.state);
-        let d = self.drive_now_of(&st);
-        self.powers = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
-        self.int.state = st;
+        if let Some(red) = self.reduction.as_mut() {
+            red.active = true;
+        }
+        self.powers = self.powers_now().0;
         self.pull = (e[2], e[3]);
         Ok(())
     }
@@ -968,7 +984,7 @@ impl MachineSim for RimSim {
     }
 
     fn check_state(&mut self) -> Result<(), String> {
-        self.admissible_now()
+        self.admissible_state()
     }
 
     fn laws_fingerprint(&self) -> u64 {
@@ -981,17 +997,26 @@ impl MachineSim for RimSim {
 }
 
 impl super::equations::Equations for RimSim {
-    fn state_now(&self) -> &State {
-        &self.int.state
+    /// The physical state (of the reduced rim reconstructed, T z).
+    fn state_now(&self) -> Cow<'_, State> {
+        self.physical_state()
     }
 
-    /// The analyses work on the full equations (their Dynamics), reduced rim or not: the
-    /// state is replaced and made consistent with the full model.
+    /// The analyses give a physical state: the reduced rim projects it (z = Pq) and makes it
+    /// consistent with its reduced equations.
     fn replace_state(&mut self, s: State) -> Result<(), SimError> {
-        let red = self.reduction.take();
-        let r = super::equations::replace_integrated(self, s);
-        self.reduction = red;
-        r?;
+        if self.reduction.is_some() {
+            let (n, m) = (self.model.ndof(), self.m());
+            if s.x.q.len() != n || s.x.v.len() != n || s.x.a.len() != n || s.y.len() != m {
+                return Err(SimError::State(crate::bytes::BytesError::Length));
+            }
+            let t = s.t;
+            self.set_physical_state(s);
+            self.int.stepper.invalidate();
+            self.make_consistent().map_err(|reason| SimError::Discard { time: t, reason })?;
+        } else {
+            super::equations::replace_integrated(self, s)?;
+        }
         self.reset_powers();
         Ok(())
     }

@@ -178,14 +178,39 @@ fn gap_iter_in<'a, P: AsRef<[PoleDirection]> + 'a>(
     // eccentricity on the rotating axes: R(−Θ)(x_s, y_s)
     let e = (c * xs + s * ys, -s * xs + c * ys);
     (0..p.pole_count).map(move |j| {
-        let PoleDirection { angle: th, er } = poles.as_ref()[j];
-        let alpha = (th + rotor_angle).rem_euclid(2.0 * std::f64::consts::PI);
-        let radial = (e.0 + u[dof::XI]) * er[0] + (e.1 + u[dof::ETA]) * er[1] + u[dof::u(p.pole_node(j))];
-        (
-            p.stator_bore(alpha) - p.pole_face_radius - p.shapes.rotor(j) - radial,
-            alpha,
-        )
+        let pole = poles.as_ref()[j];
+        gap_of(p, pole, j, e, [u[dof::XI], u[dof::ETA]], u[dof::u(p.pole_node(j))], rotor_angle)
     })
+}
+
+/// The gap of pole j and its stator-frame angle from the eccentricity `e` on the rotating
+/// axes, the hub displacement and the radial displacement of the pole's node.
+#[inline]
+fn gap_of(p: &RimParams, pole: PoleDirection, j: usize, e: (f64, f64), hub: [f64; 2], u_j: f64, rotor_angle: f64) -> (f64, f64) {
+    let PoleDirection { angle: th, er } = pole;
+    let alpha = (th + rotor_angle).rem_euclid(2.0 * std::f64::consts::PI);
+    let radial = (e.0 + hub[0]) * er[0] + (e.1 + hub[1]) * er[1] + u_j;
+    (
+        p.stator_bore(alpha) - p.pole_face_radius - p.shapes.rotor(j) - radial,
+        alpha,
+    )
+}
+
+/// [`first_closed_gap`] from the hub displacement and the radial displacement `u_j(j)` of
+/// every pole's node (the reduced rim's pole rows: no full displacement vector needed).
+pub fn first_closed_gap_of(
+    p: &RimParams,
+    poles: &[PoleDirection],
+    hub: [f64; 2],
+    u_j: impl Fn(usize) -> f64,
+    rotor_angle: f64,
+) -> Option<(f64, f64)> {
+    let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
+    let [xs, ys] = p.eccentricity;
+    let e = (c * xs + s * ys, -s * xs + c * ys);
+    (0..p.pole_count)
+        .map(|j| gap_of(p, poles[j], j, e, hub, u_j(j), rotor_angle))
+        .find(|(g, _)| *g <= 0.0)
 }
 
 /// Air gap of every pole at rotor angle Θ with its first and second derivatives in Θ at fixed

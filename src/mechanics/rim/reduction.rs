@@ -61,6 +61,17 @@ pub struct RimBasis {
     /// Vᵀ (the projection of a tangent by one matrix product).
     vt: DMatrix<f64>,
     pub columns: Vec<Column>,
+    /// The pole rows of T (n_p × dim): row j gives the face lead w_j = v_j + d_f ψ_j of pole j
+    /// on z (a velocity on ż).
+    pub faces: DMatrix<f64>,
+    /// The pole rows of T for the radial displacement u_j of pole j's node relative to the hub
+    /// (n_p × dim; zero on the hub columns): the air gaps of [`magnetic::gaps`] on z.
+    pub radial: DMatrix<f64>,
+    /// Column j: Tᵀ b_j, the generalised force of a unit tangential force on pole j (rows
+    /// v_j, ψ_j with d_f, hub ê_θ); also, transposed, the pole's velocity w_j + ê_θ·ḣ on ż.
+    pub loads: DMatrix<f64>,
+    /// w̄ = face_meanᵀz (the mean of the rows of `faces`).
+    pub face_mean: DVector<f64>,
 }
 
 /// Why the basis could not be built.
@@ -199,7 +210,51 @@ impl RimBasis {
         let v = DMatrix::from_columns(&cols);
         let mv = DMatrix::from_columns(&mcols);
         let vt = v.transpose();
-        Ok(RimBasis { n, v, mv, vt, columns })
+        let mut basis = RimBasis {
+            n,
+            v,
+            mv,
+            vt,
+            columns,
+            faces: DMatrix::zeros(0, 0),
+            radial: DMatrix::zeros(0, 0),
+            loads: DMatrix::zeros(0, 0),
+            face_mean: DVector::zeros(0),
+        };
+        basis.pole_rows(p);
+        Ok(basis)
+    }
+
+    /// The pole rows `faces`, `radial`, `loads` and `face_mean` of T.
+    fn pole_rows(&mut self, p: &RimParams) {
+        let (n, k, np) = (self.n, self.dim(), p.pole_count);
+        let df = magnetic::face_offset(p);
+        let (mut faces, mut radial, mut loads) = (DMatrix::zeros(np, k), DMatrix::zeros(np, k), DMatrix::zeros(k, np));
+        let mut f = DVector::zeros(n);
+        let mut out = DVector::zeros(k);
+        for j in 0..np {
+            let node = p.pole_node(j);
+            let (_, e) = super::pole::polar_basis(magnetic::pole_angle(p, j));
+            f.fill(0.0);
+            f[dof::v(node)] = 1.0;
+            f[dof::psi(node)] = df;
+            self.restrict(f.as_slice(), out.as_mut_slice());
+            faces.row_mut(j).copy_from(&out.transpose());
+            f[dof::XI] = e[0];
+            f[dof::ETA] = e[1];
+            self.restrict(f.as_slice(), out.as_mut_slice());
+            loads.column_mut(j).copy_from(&out);
+            f.fill(0.0);
+            f[dof::u(node)] = 1.0;
+            self.restrict(f.as_slice(), out.as_mut_slice());
+            out[dof::XI] = 0.0;
+            out[dof::ETA] = 0.0;
+            radial.row_mut(j).copy_from(&out.transpose());
+        }
+        self.face_mean = faces.row_sum().transpose() / np as f64;
+        self.faces = faces;
+        self.radial = radial;
+        self.loads = loads;
     }
 
     /// One line on what the basis keeps: the modes (frequency at the reference speed, wave
@@ -299,11 +354,76 @@ impl RimBasis {
 /// this default and its fall with r: `tests/rim_reduced.rs`.
 pub const DEFAULT_MODES: usize = 14;
 
-/// The speed model's operators projected on T once: its residual ([`SpeedModel::residual`])
-/// in the reduced coordinates without reconstructing the ring — X_r = TᵀXT for the matrices,
-/// x_r = Tᵀx for the loads, the pole faces w_j = f_jᵀTz and the pole loads Tᵀb_j. Built for one
-/// speed model (its excitation and reference speed); equal to the Galerkin projection
-/// Tᵀ R(Tz, Tż, Tz̈) to round-off (`tests/rim_reduced.rs`).
+/// y += A x for the column-major A (rows of y, columns of x): column by column, so that the
+/// inner loop is a contiguous axpy.
+#[inline]
+pub fn add_mul(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
+    let r = a.nrows();
+    if r == 0 {
+        return;
+    }
+    for (col, &xj) in a.as_slice().chunks_exact(r).zip(x) {
+        for (yi, &aij) in y.iter_mut().zip(col) {
+            *yi += aij * xj;
+        }
+    }
+}
+
+/// y = A x ([`add_mul`] from zero).
+#[inline]
+pub fn mul_to(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
+    y.fill(0.0);
+    add_mul(a, x, y);
+}
+
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0, |s, (x, y)| s + x * y)
+}
+
+/// Work vectors of the projected operators (sizes k and n_p; contents never outlive a call),
+/// so that a residual, a tangent or a power allocates nothing once sized.
+#[derive(Clone, Debug, Default)]
+pub struct OpsWork {
+    gu: Vec<f64>,
+    mq: Vec<f64>,
+    e_gu: Vec<f64>,
+    fc_mq: Vec<f64>,
+    t: Vec<f64>,
+    fs: Vec<f64>,
+    dfs: Vec<f64>,
+    w: Vec<f64>,
+    wd: Vec<f64>,
+    f: Vec<f64>,
+}
+
+impl OpsWork {
+    fn size(&mut self, k: usize, np: usize) {
+        for v in [
+            &mut self.gu,
+            &mut self.mq,
+            &mut self.e_gu,
+            &mut self.fc_mq,
+            &mut self.t,
+            &mut self.fs,
+            &mut self.dfs,
+        ] {
+            v.resize(k, 0.0);
+        }
+        for v in [&mut self.w, &mut self.wd, &mut self.f] {
+            v.resize(np, 0.0);
+        }
+    }
+}
+
+/// The speed model's operators projected on T once: its residual ([`SpeedModel::residual`]),
+/// tangent ([`SpeedModel::effective`]), powers and pull potential in the reduced coordinates
+/// without reconstructing the ring — X_r = TᵀXT for the matrices, x_r = Tᵀx for the loads, the
+/// pole faces w_j = f_jᵀTz and the pole loads Tᵀb_j ([`RimBasis::faces`],
+/// [`RimBasis::loads`]). With the salient-pole drive the pole forces are affine in the faces
+/// (`sim::rim::electrical`), so that their load is P z with P = Σ_j (Tᵀb_j)(Tᵀf_j)ᵀ projected
+/// once. Built for one speed model (its excitation and reference speed); equal to the Galerkin
+/// projection Tᵀ R(Tz, Tż, Tz̈) to round-off (`tests/rim_reduced.rs`).
 #[derive(Clone, Debug)]
 pub struct ReducedOps {
     /// (excitation, Ω_ref) of the speed model the operators were projected from.
@@ -320,17 +440,26 @@ pub struct ReducedOps {
     fmag1: DVector<f64>,
     harmonics: Vec<(i32, DVector<num_complex::Complex64>)>,
     harmonics1: Vec<(i32, DVector<num_complex::Complex64>)>,
-    /// Row j: the face lead w_j = v_j + d_f ψ_j of pole j on z.
+    /// [`RimBasis::faces`] (n_p × k) and [`RimBasis::loads`] (k × n_p).
     faces: DMatrix<f64>,
-    /// Column j: Tᵀ b_j, the generalised force of a unit tangential force on pole j (rows v_j,
-    /// ψ_j with d_f, hub ê_θ).
     loads: DMatrix<f64>,
+    /// Σ_j w_j = face_sumᵀz and Σ_j Tᵀb_j.
+    face_sum: DVector<f64>,
+    load_sum: DVector<f64>,
+    /// P = Σ_j (Tᵀb_j)(Tᵀf_j)ᵀ: the load of pole forces proportional to the faces.
+    pf: DMatrix<f64>,
+    /// The pole blocks of the tangent: rows Tᵀ(b_j + R_p e_ψ), columns Tᵀ(f_j + R_p e_ψ)
+    /// (k × n_p each), and Σ_j rows_j colsᵀ_j.
+    rows: DMatrix<f64>,
+    cols: DMatrix<f64>,
+    rows_cols: DMatrix<f64>,
     /// w̄ = face_meanᵀz.
     pub face_mean: DVector<f64>,
 }
 
 impl ReducedOps {
-    pub fn new(speed: &SpeedModel, basis: &RimBasis, p: &RimParams) -> Self {
+    pub fn new(speed: &SpeedModel, basis: &RimBasis) -> Self {
+        use super::speed::SLOT;
         let n = basis.n;
         let k = basis.dim();
         let project = |a: &crate::solver::bordered_banded::RingArrow<f64>| {
@@ -352,21 +481,13 @@ impl ReducedOps {
             let im = vec(&x.map(|z| z.im));
             re.zip_map(&im, num_complex::Complex64::new)
         };
-        let df = speed.face_offset;
-        let np = p.pole_count;
-        let (mut faces, mut loads) = (DMatrix::zeros(np, k), DMatrix::zeros(k, np));
-        for j in 0..np {
-            let node = p.pole_node(j);
-            let (_, e) = super::pole::polar_basis(magnetic::pole_angle(p, j));
-            let mut f = DVector::zeros(n);
-            f[dof::v(node)] = 1.0;
-            f[dof::psi(node)] = df;
-            faces.row_mut(j).copy_from(&vec(&f).transpose());
-            f[dof::XI] = e[0];
-            f[dof::ETA] = e[1];
-            loads.column_mut(j).copy_from(&vec(&f));
-        }
-        let face_mean = faces.row_sum().transpose() / np as f64;
+        let rp = speed.face_radius;
+        let faces = basis.faces.clone();
+        let loads = basis.loads.clone();
+        let mut rows = loads.clone();
+        rows.row_mut(SLOT).add_scalar_mut(rp);
+        let mut cols = faces.transpose();
+        cols.row_mut(SLOT).add_scalar_mut(rp);
         ReducedOps {
             of: (speed.excitation, speed.omega_ref),
             m: project(&speed.m),
@@ -381,48 +502,71 @@ impl ReducedOps {
             fmag1: vec(&speed.f_mag1),
             harmonics: speed.harmonics.iter().map(|(s, f)| (*s, cvec(f))).collect(),
             harmonics1: speed.harmonics1.iter().map(|(s, f)| (*s, cvec(f))).collect(),
+            face_sum: faces.row_sum().transpose(),
+            load_sum: loads.column_sum(),
+            pf: &loads * &faces,
+            rows_cols: &rows * cols.transpose(),
+            rows,
+            cols,
             faces,
             loads,
-            face_mean,
+            face_mean: basis.face_mean.clone(),
         }
     }
 
-    /// Σ Re(F̂ₛ e^{isΘ}) and its Θ-derivative of projected harmonics.
-    fn shapes(h: &[(i32, DVector<num_complex::Complex64>)], theta: f64, k: usize) -> (DVector<f64>, DVector<f64>) {
-        let (mut f, mut df) = (DVector::zeros(k), DVector::zeros(k));
+    /// Reduced DOFs.
+    pub fn dim(&self) -> usize {
+        self.m.nrows()
+    }
+
+    /// Σ Re(F̂ₛ e^{isΘ}) into `f` and its Θ-derivative into `df` of projected harmonics.
+    fn shapes_into(h: &[(i32, DVector<num_complex::Complex64>)], theta: f64, f: &mut [f64], df: &mut [f64]) {
+        f.fill(0.0);
+        df.fill(0.0);
         for (s, fh) in h {
             let e = num_complex::Complex64::from_polar(1.0, *s as f64 * theta);
             let ie = e * num_complex::Complex64::new(0.0, *s as f64);
-            for i in 0..k {
+            for i in 0..f.len() {
                 f[i] += (fh[i] * e).re;
                 df[i] += (fh[i] * ie).re;
             }
         }
-        (f, df)
     }
 
     /// Tᵀ R(Tz, Tż, Tz̈) of [`SpeedModel::residual`] (with the shape loads) at hub angle Θ and
-    /// drive `d`, term by term in the reduced coordinates.
-    pub fn residual(
+    /// drive `d` into `r` (length k), term by term in the reduced coordinates; no allocation
+    /// once `w` is sized.
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual_into(
         &self,
         speed: &SpeedModel,
-        z: &DVector<f64>,
-        zd: &DVector<f64>,
-        zdd: &DVector<f64>,
+        z: &[f64],
+        zd: &[f64],
+        zdd: &[f64],
         theta: f64,
         d: &super::speed::Drive,
-    ) -> DVector<f64> {
+        r: &mut [f64],
+        w: &mut OpsWork,
+    ) {
         use super::speed::SLOT;
-        let k = z.len();
+        let k = self.dim();
+        let np = self.faces.nrows();
+        w.size(k, np);
+        let r = &mut r[..k];
         let omega = d.omega_s + zd[SLOT];
         let domega = zdd[SLOT];
-        let gu = &self.g * z;
-        let mq = &self.mc * z;
-        let e_gu = &self.e0 + &gu;
-        let fc_mq = &self.fc + &mq;
-        let mut r = &self.m * zdd + &self.c * zd + &self.k * z + &e_gu * domega + (&self.g * zd) * (2.0 * omega)
-            - &fc_mq * (omega * omega)
-            - &self.fmag;
+        mul_to(&self.g, z, &mut w.gu);
+        mul_to(&self.mc, z, &mut w.mq);
+        mul_to(&self.m, zdd, r);
+        add_mul(&self.c, zd, r);
+        add_mul(&self.k, z, r);
+        mul_to(&self.g, zd, &mut w.t);
+        let (w2, o2) = (2.0 * omega, omega * omega);
+        for i in 0..k {
+            w.e_gu[i] = self.e0[i] + w.gu[i];
+            w.fc_mq[i] = self.fc[i] + w.mq[i];
+            r[i] += w.e_gu[i] * domega + w.t[i] * w2 - w.fc_mq[i] * o2 - self.fmag[i];
+        }
         let c = speed.bearing_c;
         let (x, y, xd, yd) = (z[dof::XI], z[dof::ETA], zd[dof::XI], zd[dof::ETA]);
         r[dof::XI] += c * (xd - omega * y);
@@ -430,74 +574,114 @@ impl ReducedOps {
         let tau_b = -c * (x * yd - y * xd + omega * (x * x + y * y));
         let mut tau = d.t_hyd + tau_b;
         if !self.harmonics.is_empty() {
-            let (fs, dfs) = Self::shapes(&self.harmonics, theta, k);
-            r -= fs;
-            tau += dfs.dot(z);
+            Self::shapes_into(&self.harmonics, theta, &mut w.fs, &mut w.dfs);
+            for i in 0..k {
+                r[i] -= w.fs[i];
+            }
+            tau += dot(&w.dfs, z);
         }
         if speed.has_tangential(d) {
             let rp = speed.face_radius;
-            let w = &self.faces * z;
-            let np = w.len();
-            let f: DVector<f64> = match d.electrical {
-                Some(e) => w.map(|wj| -(e.torque / np as f64 + e.stiffness / rp * (wj - e.w_mean)) / rp),
-                None => {
-                    let wd = &self.faces * zd;
-                    let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
-                    DVector::from_fn(np, |j, _| {
-                        -speed.pole_law.torque(psi + w[j] / rp, zd[SLOT] + wd[j] / rp) / rp
-                    })
+            match d.electrical {
+                Some(e) => {
+                    // F_t,j = −(a + b(w_j − w̄))/R_p: the load −(a/R_p)Σb_j − (b/R_p)(Pz − w̄Σb_j)
+                    let (a, b) = (e.torque / np as f64, e.stiffness / rp);
+                    mul_to(&self.pf, z, &mut w.t);
+                    for i in 0..k {
+                        r[i] += (a * self.load_sum[i] + b * (w.t[i] - e.w_mean * self.load_sum[i])) / rp;
+                    }
+                    let sum_w = dot(self.face_sum.as_slice(), z);
+                    tau -= np as f64 * a + b * (sum_w - np as f64 * e.w_mean);
                 }
-            };
-            r -= &self.loads * &f;
-            tau += rp * f.sum();
-        }
-        let j = speed.j0 + 2.0 * self.fc.dot(z) + z.dot(&mq);
-        r[SLOT] = j * domega + e_gu.dot(zdd) + 2.0 * omega * fc_mq.dot(zd) - tau;
-        if let Some(ds) = speed.pull_change(d) {
-            let mut g = &self.kmag1 * z - &self.fmag1;
-            if !self.harmonics1.is_empty() {
-                let (fs, dfs) = Self::shapes(&self.harmonics1, theta, k);
-                g -= fs;
-                g[SLOT] -= dfs.dot(z);
+                None => {
+                    mul_to(&self.faces, z, &mut w.w);
+                    mul_to(&self.faces, zd, &mut w.wd);
+                    let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
+                    let mut sum = 0.0;
+                    for j in 0..np {
+                        let f = -speed.pole_law.torque(psi + w.w[j] / rp, zd[SLOT] + w.wd[j] / rp) / rp;
+                        w.f[j] = -f;
+                        sum += f;
+                    }
+                    add_mul(&self.loads, &w.f, r);
+                    tau += rp * sum;
+                }
             }
-            r.axpy(ds, &g, 1.0);
         }
-        r
+        let j = speed.j0 + 2.0 * dot(self.fc.as_slice(), z) + dot(z, &w.mq);
+        r[SLOT] = j * domega + dot(&w.e_gu, zdd) + 2.0 * omega * dot(&w.fc_mq, zd) - tau;
+        if let Some(ds) = speed.pull_change(d) {
+            mul_to(&self.kmag1, z, &mut w.t);
+            for i in 0..k {
+                w.t[i] -= self.fmag1[i];
+            }
+            if !self.harmonics1.is_empty() {
+                Self::shapes_into(&self.harmonics1, theta, &mut w.fs, &mut w.dfs);
+                for i in 0..k {
+                    w.t[i] -= w.fs[i];
+                }
+                w.t[SLOT] -= dot(&w.dfs, z);
+            }
+            for i in 0..k {
+                r[i] += ds * w.t[i];
+            }
+        }
     }
-}
 
-impl ReducedOps {
-    /// The effective matrix c_a M + c_v C + c_q K of [`SpeedModel::tangent`] projected on T,
-    /// term by term in the reduced coordinates (equal to Tᵀ E T to round-off): the projected
-    /// operators, the rotor row and column vectors, the hub bearing terms and per pole the
-    /// rank-one blocks (Tᵀrow pattern)(Tᵀcolumn pattern)ᵀ.
-    pub fn effective(
+    /// The effective matrix c_a M + c_v C + c_q K of [`SpeedModel::tangent`] projected on T
+    /// into `j` (k × k), term by term in the reduced coordinates (equal to Tᵀ E T to
+    /// round-off): the projected operators, the rotor row and column vectors, the hub bearing
+    /// terms and per pole the rank-one blocks (Tᵀrow pattern)(Tᵀcolumn pattern)ᵀ (with the
+    /// salient-pole drive one stiffness for all poles: their sum, projected once).
+    #[allow(clippy::too_many_arguments)]
+    pub fn effective_into(
         &self,
         speed: &SpeedModel,
-        z: &DVector<f64>,
-        zd: &DVector<f64>,
-        zdd: &DVector<f64>,
+        z: &[f64],
+        zd: &[f64],
+        zdd: &[f64],
         d: &super::speed::Drive,
         coef: [f64; 3],
-    ) -> DMatrix<f64> {
+        j: &mut DMatrix<f64>,
+        w: &mut OpsWork,
+    ) {
         use super::speed::SLOT;
         let [ca, cv, cq] = coef;
-        let k = z.len();
+        let k = self.dim();
+        let np = self.faces.nrows();
+        w.size(k, np);
         let omega = d.omega_s + zd[SLOT];
         let a_s = zdd[SLOT];
-        let mut e = &self.e0 + &self.g * z;
-        let mut f = &self.fc + &self.mc * z;
-        e[SLOT] = 0.0;
-        f[SLOT] = 0.0;
+        mul_to(&self.g, z, &mut w.gu);
+        mul_to(&self.mc, z, &mut w.mq);
+        for i in 0..k {
+            w.e_gu[i] = self.e0[i] + w.gu[i];
+            w.fc_mq[i] = self.fc[i] + w.mq[i];
+        }
+        w.e_gu[SLOT] = 0.0;
+        w.fc_mq[SLOT] = 0.0;
         // c_a M + c_v (2ΩG + C_s) + c_q (K − Ω²M̃ + Ω̇ G)
-        let mut j = &self.m * ca + &self.g * (cv * 2.0 * omega + cq * a_s) + &self.c * cv + &self.k * cq
-            - &self.mc * (cq * omega * omega);
+        let (cg, cm) = (cv * 2.0 * omega + cq * a_s, cq * omega * omega);
+        {
+            let js = j.as_mut_slice();
+            let (m, g, c, kk, mc) = (
+                self.m.as_slice(),
+                self.g.as_slice(),
+                self.c.as_slice(),
+                self.k.as_slice(),
+                self.mc.as_slice(),
+            );
+            for i in 0..k * k {
+                js[i] = m[i] * ca + g[i] * cg + c[i] * cv + kk[i] * cq - mc[i] * cm;
+            }
+        }
+        let (e, f) = (&w.e_gu, &w.fc_mq);
         for i in 0..k {
             // M: e in the rotor row and column; C: ∓2Ωf; K: 2Ω̇ f in the rotor row
             j[(i, SLOT)] += ca * e[i] - cv * 2.0 * omega * f[i];
             j[(SLOT, i)] += ca * e[i] + cv * 2.0 * omega * f[i] + cq * 2.0 * a_s * f[i];
         }
-        j[(SLOT, SLOT)] += ca * (speed.j0 + 2.0 * self.fc.dot(z) + z.dot(&(&self.mc * z)));
+        j[(SLOT, SLOT)] += ca * (speed.j0 + 2.0 * dot(self.fc.as_slice(), z) + dot(z, &w.mq));
         let c = speed.bearing_c;
         let (x, y) = (z[dof::XI], z[dof::ETA]);
         j[(dof::XI, dof::XI)] += cv * c;
@@ -511,52 +695,120 @@ impl ReducedOps {
         j[(dof::ETA, dof::XI)] += cq * c * omega;
         if speed.has_tangential(d) {
             let rp = speed.face_radius;
-            let np = self.faces.nrows();
-            // per pole: rows Tᵀ(b_j + R_p e_ψ), columns Tᵀ(f_j + R_p e_ψ)
-            let mut rows = self.loads.clone();
-            rows.row_mut(SLOT).add_scalar_mut(rp);
-            let mut cols = self.faces.transpose();
-            cols.row_mut(SLOT).add_scalar_mut(rp);
-            let w = &self.faces * z;
-            let stiff: Vec<f64> = match d.electrical {
-                Some(el) => vec![el.stiffness / (rp * rp); np],
+            match d.electrical {
+                Some(el) => {
+                    let s = cq * el.stiffness / (rp * rp);
+                    for (ji, qi) in j.as_mut_slice().iter_mut().zip(self.rows_cols.as_slice()) {
+                        *ji += s * qi;
+                    }
+                    // T_el(Ω): the slip column of every pole's rows
+                    let coef = cv * el.damping / rp;
+                    let rows = self.rows.as_slice();
+                    for jj in 0..np {
+                        for i in 0..k {
+                            j[(i, SLOT)] += coef * rows[i + jj * k];
+                        }
+                    }
+                }
                 None => {
+                    mul_to(&self.faces, z, &mut w.w);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
-                    (0..np)
-                        .map(|jj| speed.pole_law.stiffness(psi + w[jj] / rp) / (rp * rp))
-                        .collect()
-                }
-            };
-            let mut scaled = rows.clone();
-            for (jj, s) in stiff.iter().enumerate() {
-                let mut col = scaled.column_mut(jj);
-                match d.electrical {
-                    Some(_) => col *= cq * s,
-                    None => col *= cq * s + cv * speed.pole_law.damping / (rp * rp),
-                }
-            }
-            j += &scaled * cols.transpose();
-            if let Some(el) = d.electrical {
-                // T_el(Ω): the slip column of every pole's rows
-                let coef = cv * el.damping / rp;
-                for jj in 0..np {
-                    for i in 0..k {
-                        j[(i, SLOT)] += coef * rows[(i, jj)];
+                    let damper = cv * speed.pole_law.damping / (rp * rp);
+                    let (rows, cols) = (self.rows.as_slice(), self.cols.as_slice());
+                    for jj in 0..np {
+                        let s = cq * speed.pole_law.stiffness(psi + w.w[jj] / rp) / (rp * rp) + damper;
+                        let row = &rows[jj * k..(jj + 1) * k];
+                        let colv = &cols[jj * k..(jj + 1) * k];
+                        for (cc, &b) in colv.iter().enumerate() {
+                            let sb = s * b;
+                            let out = &mut j.as_mut_slice()[cc * k..(cc + 1) * k];
+                            for (o, &a) in out.iter_mut().zip(row) {
+                                *o += a * sb;
+                            }
+                        }
                     }
                 }
             }
         }
         if let Some(pl) = d.pull {
             if let Some(ds) = speed.pull_change(d) {
-                j += &self.kmag1 * (cq * ds);
+                for (ji, ki) in j.as_mut_slice().iter_mut().zip(self.kmag1.as_slice()) {
+                    *ji += ki * (cq * ds);
+                }
             }
             if pl.d_psi != 0.0 {
-                let g = &self.kmag1 * z - &self.fmag1;
+                mul_to(&self.kmag1, z, &mut w.t);
                 for i in 0..k {
-                    j[(i, SLOT)] += cq * g[i] * pl.d_psi;
+                    j[(i, SLOT)] += cq * (w.t[i] - self.fmag1[i]) * pl.d_psi;
                 }
             }
         }
-        j
+    }
+
+    /// The powers of [`SpeedModel::powers_with`] at the reduced state (z, ż): the dissipation
+    /// żᵀC_rż (rotor slot out) and the bearing's, the pole forces' power on the deformation
+    /// Σ_j F_t,j (b_jᵀTż), T_hyd Ω and T_el Ω.
+    pub fn powers(&self, speed: &SpeedModel, z: &[f64], zd: &[f64], d: &super::speed::Drive, w: &mut OpsWork) -> super::speed::Powers {
+        use super::speed::SLOT;
+        let k = self.dim();
+        let np = self.faces.nrows();
+        w.size(k, np);
+        let omega = d.omega_s + zd[SLOT];
+        w.fs.copy_from_slice(&zd[..k]);
+        w.fs[SLOT] = 0.0;
+        mul_to(&self.c, &w.fs, &mut w.t);
+        let (x, y) = (z[dof::XI], z[dof::ETA]);
+        let (ax, ay) = (zd[dof::XI] - omega * y, zd[dof::ETA] + omega * x);
+        let dissipated = dot(&w.fs, &w.t) + speed.bearing_c * (ax * ax + ay * ay);
+        let (mut sum_f, mut deformation) = (-0.0, -0.0);
+        if speed.has_tangential(d) {
+            let rp = speed.face_radius;
+            match d.electrical {
+                Some(e) => {
+                    // Σ F_j ℓ_j with F_j = −(a + b(w_j − w̄))/R_p, ℓ = loadsᵀż, Σ w_jℓ_j = żᵀPz
+                    let (a, b) = (e.torque / np as f64, e.stiffness / rp);
+                    mul_to(&self.pf, z, &mut w.t);
+                    let (sl, swl) = (dot(self.load_sum.as_slice(), zd), dot(&w.t, zd));
+                    let sum_w = dot(self.face_sum.as_slice(), z);
+                    sum_f = -(np as f64 * a + b * (sum_w - np as f64 * e.w_mean)) / rp;
+                    deformation = -(a * sl + b * (swl - e.w_mean * sl)) / rp;
+                }
+                None => {
+                    mul_to(&self.faces, z, &mut w.w);
+                    mul_to(&self.faces, zd, &mut w.wd);
+                    let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
+                    for jj in 0..np {
+                        let f = -speed.pole_law.torque(psi + w.w[jj] / rp, zd[SLOT] + w.wd[jj] / rp) / rp;
+                        let l = dot(&self.loads.as_slice()[jj * k..(jj + 1) * k], zd);
+                        sum_f += f;
+                        deformation += f * l;
+                    }
+                }
+            }
+        }
+        let t_el = -speed.face_radius * sum_f;
+        super::speed::Powers {
+            hydraulic: d.t_hyd * omega,
+            electrical: t_el * omega,
+            deformation,
+            dissipated,
+        }
+    }
+
+    /// The radial law's potential at excitation 1 of [`SpeedModel::pull_potential`] at the
+    /// reduced state: ½uᵀK_m,1u − F_m,1ᵀu − F_s,1(Θ)ᵀu with u = z less its rotor slot.
+    pub fn pull_potential(&self, z: &[f64], theta: f64, w: &mut OpsWork) -> f64 {
+        use super::speed::SLOT;
+        let k = self.dim();
+        w.size(k, self.faces.nrows());
+        w.fs.copy_from_slice(&z[..k]);
+        w.fs[SLOT] = 0.0;
+        let mut fs = 0.0;
+        for (s, fh) in &self.harmonics1 {
+            let e = num_complex::Complex64::from_polar(1.0, *s as f64 * theta);
+            fs += (0..k).map(|i| (fh[i] * e).re * w.fs[i]).sum::<f64>();
+        }
+        mul_to(&self.kmag1, &w.fs, &mut w.t);
+        0.5 * dot(&w.fs, &w.t) - dot(self.fmag1.as_slice(), &w.fs) - fs
     }
 }

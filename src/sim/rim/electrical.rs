@@ -246,7 +246,9 @@ impl RimSim {
     /// ẋ = f(x, δ̄, E_fd, V) (explicit).
     pub(super) fn consistent_electrical_rates(&mut self) {
         let st = &self.int.state;
-        if let Some(c) = self.coupling(&st.x.q, &st.x.v, &st.y, st.t) {
+        let u = self.path.at_time(st.t);
+        // w̄ of either coordinates (the reduced rim's from its pole rows)
+        if let Some(c) = self.coupling_from(self.mean_face_now(), st.x.q[SLOT], st.x.v[SLOT], &st.y, &u) {
             self.int.state.yd.copy_from_slice(&c.eval.dx);
         }
     }

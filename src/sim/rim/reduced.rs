@@ -7,106 +7,124 @@
 //! R_red(z, ż, z̈, y, ẏ) = (Tᵀ R_mech(Tz, Tż, Tz̈, y), R_el(Tz, Tż, y, ẏ)),
 //!
 //! its tangent the projection of the full tangent, J_red = Tᵀ J T on the mechanical block,
-//! Tᵀ B and C T on the electrical border (a dense LU of 3 + r_V + 3 + 1 unknowns). Every law
-//! (per-pole torque and pull, Maxwell stress, shape loads, tilting-pad films) is the full
-//! model's, evaluated at the reconstructed physical state and projected back, so the reduced
-//! model keeps the full one's equations restricted to span T, energy and all.
+//! Tᵀ B and C T on the electrical border (a dense LU of 3 + r_V + 3 + 1 unknowns, factorised in
+//! buffers kept by the simulation and kept across steps by the stepper's policy like the full
+//! model's).
 //!
-//! The simulation's state stays the physical one (`RimSim::int.state` holds T z after every
-//! step): outputs, energy ledger, state save and restore, admissibility are the full
-//! model's. A communication step projects the physical state onto T (z = Pq, exact on span T),
-//! advances z and writes T z back; since the projection is a function of the saved physical
-//! state, a restored run computes the same z as a straight one, bit for bit.
+//! # The state
+//! The simulation's state is the reduced one: `RimSim::int.state` holds (t, Θ, z, ż, z̈, y, ẏ)
+//! from the first step (or consistent start) on, and the serialized state holds z (state format
+//! of `fmu::generator`). Nothing is projected or written back per step. The physical state
+//! T z is reconstructed only where the full model's quantities are asked for: the outputs at a
+//! communication point, the energy, the analyses ([`RimSim::physical_state`]). Inside a
+//! sub-step only what the laws need is formed, from rows of T projected once
+//! ([`RimBasis::faces`], [`RimBasis::radial`], [`RimBasis::loads`]): the pole faces of the
+//! torque law, the pole gaps of the air-gap check, the pole forces' generalised loads; the
+//! energy ledger's powers are the projected quadratic forms ([`ReducedOps::powers`]).
+//!
+//! # The laws
+//! With the linear radial law (tilting pads on the hub or not) the residual and tangent are
+//! the projected operators ([`ReducedOps`]); the tilting-pad film acts on the hub coordinates,
+//! which are physical coordinates of z, and enters as it does in the full model. With the
+//! Maxwell pole law the residual is Tᵀ R(Tz) of the full residual, evaluated at the
+//! reconstructed physical point, and the tangent TᵀJT: the reduced model keeps the full one's
+//! equations restricted to span T, energy and all.
 
 use super::*;
-use crate::mechanics::rim::reduction::{ReducedOps, RimBasis};
-use nalgebra::{DMatrix, Dyn, LU};
+use crate::mechanics::rim::reduction::{add_mul, OpsWork, ReducedOps, RimBasis};
+use nalgebra::DMatrix;
+use std::borrow::Cow;
 use std::sync::Arc;
 
-/// The reduction of a [`RimSim`]: its basis and the work of a step.
+/// Relative size below which a pivot of the reduced tangent is taken as zero.
+const PIVOT_TOLERANCE: f64 = 1e-14;
+
+/// The reduction of a [`RimSim`]: its basis, its projected operators and the buffers of a
+/// step (none of them part of the state but `active`).
 #[derive(Clone, Debug)]
 pub(crate) struct Reduction {
     pub basis: Arc<RimBasis>,
-    /// The reduced state being advanced.
-    z: State,
-    /// A physical state (admissibility and the ledger of a sub-step; its acceleration unused)
-    /// and the reduced one it was expanded from.
-    full: State,
-    last: State,
-    /// The physical point of a residual or tangent.
-    point: Point,
-    lu: Option<LU<f64, Dyn, Dyn>>,
-    /// Right-hand side of the reduced solve, the auxiliary unknown of the electrical border
-    /// included.
-    rhs: DVector<f64>,
-    /// Work vectors of the tangent's projection (physical size).
-    col: DVector<f64>,
-    /// The speed model's operators on T (the residual without reconstruction), for the speed
-    /// model of [`ReducedOps::of`]; used unless a nonlinear law is active or `galerkin`.
+    /// `RimSim::int.state` holds the reduced coordinates (false before the first consistent
+    /// start, while a physical state is being set up).
+    pub active: bool,
+    /// The speed model's operators on T, for the speed model of [`ReducedOps::of`].
     ops: Option<Arc<ReducedOps>>,
     /// Evaluate the residual as Tᵀ R(Tz) always (the reference of the projected operators).
     galerkin: bool,
+    work: OpsWork,
+    /// The physical point of a residual or tangent of the Galerkin path or of the electrical
+    /// border, the full residual, a column of T.
+    point: Point,
+    full_r: DVector<f64>,
+    col: DVector<f64>,
+    proj: DVector<f64>,
+    /// The pole nodes' radial displacements of the gap check.
+    pole_u: Vec<f64>,
+    /// The mechanical block of the tangent (k × k).
+    jm: DMatrix<f64>,
+    /// The factorised bordered tangent (column-major, `dim` × `dim`, 0: none), its pivots,
+    /// the right-hand side of a solve.
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+    dim: usize,
+    rhs: Vec<f64>,
+    /// The hub block of the tilting-pad film's tangent.
+    hub_tangent: Option<RingArrow<f64>>,
 }
 
 impl Reduction {
     pub fn new(basis: RimBasis, m: usize) -> Self {
         let (n, k) = (basis.n, basis.dim());
+        let np = basis.faces.nrows();
         Reduction {
-            z: State::zeros(k, m),
-            full: State::zeros(n, m),
-            last: State::zeros(k, m),
-            point: Point::zeros(n, m),
-            lu: None,
-            rhs: DVector::zeros(0),
-            col: DVector::zeros(n),
+            active: false,
             ops: None,
             galerkin: false,
+            work: OpsWork::default(),
+            point: Point::zeros(n, m),
+            full_r: DVector::zeros(n + m),
+            col: DVector::zeros(n),
+            proj: DVector::zeros(k),
+            pole_u: vec![0.0; np],
+            jm: DMatrix::zeros(k, k),
+            lu: Vec::new(),
+            piv: Vec::new(),
+            dim: 0,
+            rhs: Vec::new(),
+            hub_tangent: None,
             basis: Arc::new(basis),
         }
     }
 
-    /// The reduced coordinates of the physical state `s` into `z` (sizes as built).
-    fn project(basis: &RimBasis, s: &State, z: &mut State) {
+    /// The reduced state of the physical state `s` (z = Pq, exact on span T).
+    fn project(&self, s: &State) -> State {
+        let b = &self.basis;
+        let mut z = State::zeros(b.dim(), s.y.len());
         z.t = s.t;
         z.theta = s.theta;
-        basis.project(s.x.q.as_slice(), z.x.q.as_mut_slice());
-        basis.project(s.x.v.as_slice(), z.x.v.as_mut_slice());
-        basis.project(s.x.a.as_slice(), z.x.a.as_mut_slice());
+        b.project(s.x.q.as_slice(), z.x.q.as_mut_slice());
+        b.project(s.x.v.as_slice(), z.x.v.as_mut_slice());
+        b.project(s.x.a.as_slice(), z.x.a.as_mut_slice());
         z.y.copy_from(&s.y);
         z.yd.copy_from(&s.yd);
+        z
     }
 
-    /// The physical state T z of `z` into `s`.
-    fn expand(basis: &RimBasis, z: &State, s: &mut State) {
-        Self::expand_qv(basis, z, s);
-        basis.expand(z.x.a.as_slice(), s.x.a.as_mut_slice());
-    }
-
-    /// The physical (t, Θ, q, v, y, ẏ) of `z` into `s` (not the acceleration).
-    fn expand_qv(basis: &RimBasis, z: &State, s: &mut State) {
+    /// The physical state T z of the reduced state `z`.
+    fn expand(&self, z: &State) -> State {
+        let b = &self.basis;
+        let mut s = State::zeros(b.n, z.y.len());
         s.t = z.t;
         s.theta = z.theta;
-        basis.expand(z.x.q.as_slice(), s.x.q.as_mut_slice());
-        basis.expand(z.x.v.as_slice(), s.x.v.as_mut_slice());
+        b.expand(z.x.q.as_slice(), s.x.q.as_mut_slice());
+        b.expand(z.x.v.as_slice(), s.x.v.as_mut_slice());
+        b.expand(z.x.a.as_slice(), s.x.a.as_mut_slice());
         s.y.copy_from(&z.y);
         s.yd.copy_from(&z.yd);
+        s
     }
 
-    /// `full` holds the (q, v, y, ẏ) of the reduced `s` (the last one expanded): admissibility
-    /// and the ledger of one sub-step share one expansion.
-    fn expand_once(&mut self, s: &State) {
-        let same = self.last.x.q == s.x.q && self.last.x.v == s.x.v && self.last.y == s.y && self.last.yd == s.yd;
-        if !same {
-            Self::expand_qv(&self.basis, s, &mut self.full);
-            self.last.x.q.copy_from(&s.x.q);
-            self.last.x.v.copy_from(&s.x.v);
-            self.last.y.copy_from(&s.y);
-            self.last.yd.copy_from(&s.yd);
-        }
-        self.full.t = s.t;
-        self.full.theta = s.theta;
-    }
-
+    /// The physical point of the reduced point `p` into `self.point`.
     fn expand_point(&mut self, p: &Point) {
         let b = &self.basis;
         let f = &mut self.point;
@@ -120,6 +138,83 @@ impl Reduction {
         f.y.copy_from(&p.y);
         f.yd.copy_from(&p.yd);
     }
+
+    /// The operators of the speed model `speed` (projected again when its excitation or
+    /// reference speed changed).
+    fn refresh_ops(&mut self, speed: &SpeedModel) {
+        let of = (speed.excitation, speed.omega_ref);
+        if self.ops.as_ref().is_none_or(|o| o.of != of) {
+            self.ops = Some(Arc::new(ReducedOps::new(speed, &self.basis)));
+        }
+    }
+
+    /// w̄ at the reduced displacement z.
+    fn mean_face(&self, z: &DVector<f64>) -> f64 {
+        self.basis.face_mean.dot(z)
+    }
+}
+
+/// In-place LU factorisation with partial pivoting of the column-major n × n matrix `a`, the
+/// row interchanges into `piv`; `Err((row, pivot))` when a pivot is not above `tol`.
+fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize], tol: f64) -> Result<(), (usize, f64)> {
+    for c in 0..n {
+        let (mut p, mut big) = (c, a[c + c * n].abs());
+        for i in c + 1..n {
+            let x = a[i + c * n].abs();
+            if x > big {
+                (p, big) = (i, x);
+            }
+        }
+        piv[c] = p;
+        if big.partial_cmp(&tol) != Some(std::cmp::Ordering::Greater) {
+            return Err((c, a[p + c * n]));
+        }
+        if p != c {
+            for j in 0..n {
+                a.swap(c + j * n, p + j * n);
+            }
+        }
+        let d = a[c + c * n];
+        for i in c + 1..n {
+            a[i + c * n] /= d;
+        }
+        let (left, right) = a.split_at_mut((c + 1) * n);
+        let lcol = &left[c * n + c + 1..c * n + n];
+        for j in 0..n - c - 1 {
+            let col = &mut right[j * n..(j + 1) * n];
+            let f = col[c];
+            if f != 0.0 {
+                for (x, &l) in col[c + 1..].iter_mut().zip(lcol) {
+                    *x -= l * f;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solve with the factorisation of [`lu_in_place`]: `b` becomes A⁻¹b.
+fn lu_solve(a: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+    for c in 0..n {
+        b.swap(c, piv[c]);
+    }
+    for c in 0..n {
+        let x = b[c];
+        if x != 0.0 {
+            for (bi, &l) in b[c + 1..n].iter_mut().zip(&a[c * n + c + 1..c * n + n]) {
+                *bi -= l * x;
+            }
+        }
+    }
+    for c in (0..n).rev() {
+        b[c] /= a[c + c * n];
+        let x = b[c];
+        if x != 0.0 {
+            for (bi, &u) in b[..c].iter_mut().zip(&a[c * n..c * n + c]) {
+                *bi -= u * x;
+            }
+        }
+    }
 }
 
 /// The reduced equations of a [`RimSim`] for the stepper.
@@ -128,81 +223,155 @@ struct Reduced<'a> {
     red: &'a mut Reduction,
 }
 
-impl Reduced<'_> {
-    /// The projected operators when they give the residual and tangent: built, no nonlinear
-    /// law active, not asked for the Galerkin reference.
-    fn fast_ops(&self) -> Option<Arc<ReducedOps>> {
-        match (&self.red.ops, self.sim.active_nonlinear(), self.red.galerkin) {
-            (Some(ops), None, false) => Some(ops.clone()),
-            _ => None,
-        }
-    }
+/// Whether the projected operators give the residual and tangent: built, no Maxwell law,
+/// not asked for the Galerkin reference.
+fn by_operators(sim: &RimSim, red: &Reduction) -> bool {
+    red.ops.is_some() && !red.galerkin && sim.model.p.maxwell.is_none()
+}
 
-    /// The reduced tangent with its electrical border (module doc) from the projected operators
-    /// ([`ReducedOps::effective`]); the border projected from the physical point.
-    fn tangent_by_operators(&mut self, ops: &ReducedOps, p: &Point, c: &Coefficients) -> DMatrix<f64> {
-        let k = self.red.basis.dim();
+/// The powers of the ledger and the pull state (s, V₁) at the reduced state `s`.
+fn reduced_powers(sim: &RimSim, red: &mut Reduction, s: &State) -> (Powers, (f64, f64)) {
+    red.refresh_ops(&sim.speed);
+    let Reduction { ops, work, basis, .. } = red;
+    let ops = ops.as_deref().expect("refreshed");
+    let z = &s.x;
+    let u = sim.path.at_time(s.t);
+    let (d, c) = sim.drive_from(basis.face_mean.dot(&z.q), z.q[SLOT], z.v[SLOT], &s.y, &u);
+    let mut pw = ops.powers(&sim.speed, z.q.as_slice(), z.v.as_slice(), &d, work);
+    if let Some(nl) = sim.active_nonlinear() {
+        // the film acts on the hub, whose coordinates z shares with the physical state
+        pw.dissipated -= nl.film_power(&sim.model.p, &z.q, &z.v, s.theta, d.omega_s + z.v[SLOT]);
+    }
+    let pull = match &c {
+        Some(c) => (c.pull, ops.pull_potential(z.q.as_slice(), s.theta, work)),
+        None => (sim.speed.excitation * sim.speed.excitation, 0.0),
+    };
+    (pw, pull)
+}
+
+/// [`Dynamics::admissible`] of the reduced state `s`: the air gap of every pole from the hub
+/// coordinates and the pole rows of T, the journal inside the bearing maps.
+fn reduced_admissible(sim: &RimSim, red: &mut Reduction, s: &State) -> Result<(), String> {
+    let z = &s.x.q;
+    let b = &red.basis;
+    red.pole_u.fill(0.0);
+    add_mul(&b.radial, z.as_slice(), &mut red.pole_u);
+    let u = &red.pole_u;
+    if let Some((g, a)) =
+        magnetic::first_closed_gap_of(&sim.model.p, &sim.work.poles, [z[dof::XI], z[dof::ETA]], |j| u[j], s.theta)
+    {
+        return Err(format!(
+            "rotor-stator contact: air gap {g:.4e} m at stator angle {a:.4} rad; the linear model is not valid"
+        ));
+    }
+    match sim.active_nonlinear() {
+        Some(nl) => nl.check_range(z, Dynamics::reference_speed(sim) + s.x.v[SLOT]),
+        None => Ok(()),
+    }
+}
+
+impl Reduced<'_> {
+    /// The mechanical block of the reduced tangent into `red.jm` from the projected operators
+    /// ([`ReducedOps::effective_into`], the film's hub block added), and the electrical border.
+    fn tangent_by_operators(&mut self, p: &Point, c: &Coefficients) -> Result<Option<super::electrical::Border>, String> {
         let sim = &*self.sim;
-        let (d, cp) = sim.drive_from(
-            ops.face_mean.dot(&p.q),
-            p.q[SLOT],
-            p.v[SLOT],
-            &p.y,
-            &PathAt::decode(&p.u),
+        let red = &mut *self.red;
+        let (d, cp) = sim.drive_from(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
+        let ops = red.ops.as_deref().expect("operators");
+        ops.effective_into(
+            &sim.speed,
+            p.q.as_slice(),
+            p.v.as_slice(),
+            p.a.as_slice(),
+            &d,
+            [c.a, c.v, c.q],
+            &mut red.jm,
+            &mut red.work,
         );
-        let jm = ops.effective(&sim.speed, &p.q, &p.v, &p.a, &d, [c.a, c.v, c.q]);
-        let border = cp.map(|cp| {
-            self.red.expand_point(p);
-            sim.border(&self.red.point, c, &cp)
-        });
-        Self::bordered(&self.red.basis, jm, border.as_ref(), k)
+        if sim.active_nonlinear().is_some() {
+            // the film's tangent lives on the hub rows and columns (ξ, η, ψ), shared with z
+            let ra = red.hub_tangent.get_or_insert_with(|| RingArrow::zeros(3));
+            ra.hh.fill(0.0);
+            sim.state_force(&p.q, &p.v, p.theta, &d, Some((ra, c.q, c.v, true)))?;
+            for i in 0..3 {
+                for j in 0..3 {
+                    red.jm[(i, j)] += ra.hh[(i, j)];
+                }
+            }
+        }
+        Ok(cp.map(|cp| {
+            red.expand_point(p);
+            sim.border(&red.point, c, &cp)
+        }))
     }
 
     /// The reduced tangent TᵀJT of the full tangent (every law's, the state forces included)
-    /// with the projected electrical border.
-    fn tangent_by_projection(&mut self, p: &Point, c: &Coefficients) -> Result<DMatrix<f64>, String> {
+    /// into `red.jm`, and the projected electrical border.
+    fn tangent_by_projection(&mut self, p: &Point, c: &Coefficients) -> Result<Option<super::electrical::Border>, String> {
         self.red.expand_point(p);
-        let at = &self.red.point;
+        let red = &mut *self.red;
+        let at = &red.point;
         let sim = &*self.sim;
         let (d, cp) = sim.drive_with(&at.q, &at.v, &at.y, &PathAt::decode(&at.u));
         let mut eff = sim.speed.effective(&at.q, &at.v, &at.a, &d, [c.a, c.v, c.q]);
         sim.state_force(&at.q, &at.v, at.theta, &d, Some((&mut eff, c.q, c.v, true)))?;
-        let basis = &self.red.basis;
+        let basis = &red.basis;
         let k = basis.dim();
         let border = cp.as_ref().map(|cp| sim.border(at, c, cp));
         // W = E T column by column (E is ring-arrow), then TᵀW
         let mut w = DMatrix::zeros(basis.n, k);
         for col in 0..k {
-            basis.column_into(col, self.red.col.as_mut_slice());
-            eff.mul_into(self.red.col.as_slice(), w.column_mut(col).as_mut_slice());
+            basis.column_into(col, red.col.as_mut_slice());
+            eff.mul_into(red.col.as_slice(), w.column_mut(col).as_mut_slice());
         }
-        Ok(Self::bordered(basis, basis.restrict_matrix(&w), border.as_ref(), k))
+        red.jm.copy_from(&basis.restrict_matrix(&w));
+        Ok(border)
     }
 
-    /// [J_m TᵀB; CT D] from the reduced mechanical block and the physical border.
-    fn bordered(
-        basis: &RimBasis,
-        jm: DMatrix<f64>,
-        border: Option<&super::electrical::Border>,
-        k: usize,
-    ) -> DMatrix<f64> {
-        let Some((b, rows, dm)) = border else {
-            return jm;
-        };
-        let extra = b.len();
-        let mut j = DMatrix::zeros(k + extra, k + extra);
-        j.view_mut((0, 0), (k, k)).copy_from(&jm);
-        let mut proj = DVector::zeros(k);
-        for (e, bc) in b.iter().enumerate() {
-            basis.restrict(bc.as_slice(), proj.as_mut_slice());
-            j.view_mut((0, k + e), (k, 1)).copy_from(&proj);
+    /// The bordered reduced tangent [J_m TᵀB; CT D] as a dense matrix (of `red.jm` and the
+    /// physical border), into `red.lu`; its size.
+    fn assemble(&mut self, border: Option<&super::electrical::Border>) -> usize {
+        let red = &mut *self.red;
+        let k = red.basis.dim();
+        let extra = border.map_or(0, |b| b.0.len());
+        let nn = k + extra;
+        red.lu.resize(nn * nn, 0.0);
+        red.piv.resize(nn, 0);
+        red.rhs.resize(nn, 0.0);
+        for j in 0..k {
+            red.lu[j * nn..j * nn + k].copy_from_slice(&red.jm.as_slice()[j * k..(j + 1) * k]);
         }
-        for (e, row) in rows.iter().enumerate() {
-            basis.restrict(row.as_slice(), proj.as_mut_slice());
-            j.view_mut((k + e, 0), (1, k)).copy_from(&proj.transpose());
+        if let Some((b, rows, dm)) = border {
+            for (e, bc) in b.iter().enumerate() {
+                red.basis.restrict(bc.as_slice(), red.proj.as_mut_slice());
+                red.lu[(k + e) * nn..(k + e) * nn + k].copy_from_slice(red.proj.as_slice());
+            }
+            for (e, row) in rows.iter().enumerate() {
+                red.basis.restrict(row.as_slice(), red.proj.as_mut_slice());
+                for j in 0..k {
+                    red.lu[k + e + j * nn] = red.proj[j];
+                }
+            }
+            for i in 0..extra {
+                for j in 0..extra {
+                    red.lu[k + i + (k + j) * nn] = dm[(i, j)];
+                }
+            }
         }
-        j.view_mut((k, k), (extra, extra)).copy_from(dm);
-        j
+        nn
+    }
+
+    /// The bordered reduced tangent at `p` as a matrix (by the operators or by projection).
+    #[cfg(test)]
+    fn tangent_matrix(&mut self, p: &Point, c: &Coefficients, operators: bool) -> DMatrix<f64> {
+        let border = if operators {
+            self.tangent_by_operators(p, c)
+        } else {
+            self.tangent_by_projection(p, c)
+        }
+        .unwrap();
+        let nn = self.assemble(border.as_ref());
+        DMatrix::from_column_slice(nn, nn, &self.red.lu[..nn * nn])
     }
 }
 
@@ -227,53 +396,60 @@ impl Dynamics for Reduced<'_> {
         Ok(out)
     }
 
-    /// With the linear laws: the projected operators ([`ReducedOps::residual`]) and the
-    /// electrical rows at the drive of (w̄, ψ, slip); otherwise Tᵀ R(Tz) of the full residual.
+    /// By the projected operators ([`ReducedOps::residual_into`], less the film's force on the
+    /// hub) and the electrical rows at the drive of (w̄, ψ, slip); with the Maxwell law
+    /// Tᵀ R(Tz) of the full residual.
     fn residual_into(&mut self, p: &Point, out: &mut DVector<f64>) -> Result<(), String> {
         let k = self.red.basis.dim();
-        if let (Some(ops), None, false) = (self.red.ops.as_deref(), self.sim.active_nonlinear(), self.red.galerkin) {
-            let sim = &*self.sim;
-            let w_mean = ops.face_mean.dot(&p.q);
-            let (d, c) = sim.drive_from(w_mean, p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
-            let r = ops.residual(&sim.speed, &p.q, &p.v, &p.a, p.theta, &d);
-            out.rows_mut(0, k).copy_from(&r);
+        let sim = &*self.sim;
+        if by_operators(sim, self.red) {
+            let red = &mut *self.red;
+            let (d, c) = sim.drive_from(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
+            let ops = red.ops.as_deref().expect("operators");
+            ops.residual_into(
+                &sim.speed,
+                p.q.as_slice(),
+                p.v.as_slice(),
+                p.a.as_slice(),
+                p.theta,
+                &d,
+                out.as_mut_slice(),
+                &mut red.work,
+            );
+            if let Some(f) = sim.state_force(&p.q, &p.v, p.theta, &d, None)? {
+                for i in 0..k {
+                    out[i] -= f[i];
+                }
+            }
             if let Some(c) = c {
                 RimSim::electrical_rows(out, k, &p.yd, &c);
             }
             return Ok(());
         }
         self.red.expand_point(p);
-        let r = self.sim.residual(&self.red.point)?;
-        let (n, k) = (self.red.basis.n, self.red.basis.dim());
-        self.red
-            .basis
-            .restrict(&r.as_slice()[..n], &mut out.as_mut_slice()[..k]);
-        out.as_mut_slice()[k..].copy_from_slice(&r.as_slice()[n..]);
+        let red = &mut *self.red;
+        self.sim.residual_into(&red.point, &mut red.full_r)?;
+        let n = red.basis.n;
+        red.basis
+            .restrict(&red.full_r.as_slice()[..n], &mut out.as_mut_slice()[..k]);
+        out.as_mut_slice()[k..].copy_from_slice(&red.full_r.as_slice()[n..]);
         Ok(())
     }
 
-    /// J_red = Tᵀ J T (and the projected electrical border), factorised by a dense LU.
+    /// J_red = Tᵀ J T (and the projected electrical border), factorised in place.
     fn factorise(&mut self, p: &Point, c: &Coefficients) -> Result<(), String> {
-        let j = match self.fast_ops() {
-            Some(ops) => self.tangent_by_operators(&ops, p, c),
-            None => self.tangent_by_projection(p, c)?,
+        self.red.dim = 0;
+        let border = if by_operators(self.sim, self.red) {
+            self.tangent_by_operators(p, c)?
+        } else {
+            self.tangent_by_projection(p, c)?
         };
-        let (k, extra) = (self.red.basis.dim(), j.nrows() - self.red.basis.dim());
-        let scale = j.amax().max(f64::MIN_POSITIVE);
-        let lu = j.lu();
-        let u = lu.u();
-        if let Some(i) =
-            (0..u.nrows()).find(|&i| u[(i, i)].abs().partial_cmp(&(1e-14 * scale)) != Some(std::cmp::Ordering::Greater))
-        {
-            return Err(format!(
-                "reduced effective matrix: singular (pivot {:e} at row {i})",
-                u[(i, i)]
-            ));
-        }
-        if self.red.rhs.len() != k + extra {
-            self.red.rhs = DVector::zeros(k + extra);
-        }
-        self.red.lu = Some(lu);
+        let nn = self.assemble(border.as_ref());
+        let red = &mut *self.red;
+        let scale = red.lu.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+        lu_in_place(&mut red.lu, nn, &mut red.piv, PIVOT_TOLERANCE * scale)
+            .map_err(|(i, u)| format!("reduced effective matrix: singular (pivot {u:e} at row {i})"))?;
+        red.dim = nn;
         Ok(())
     }
 
@@ -284,21 +460,21 @@ impl Dynamics for Reduced<'_> {
     }
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
-        let lu = self.red.lu.as_ref().ok_or("no factorised tangent")?;
-        let rhs = &mut self.red.rhs;
-        let n = r.len();
-        rhs.fill(0.0);
-        rhs.rows_mut(0, n).copy_from(r);
-        if !lu.solve_mut(rhs) {
-            return Err("reduced effective matrix: singular".into());
+        let red = &mut *self.red;
+        let nn = red.dim;
+        if nn == 0 {
+            return Err("no factorised tangent".into());
         }
-        r.copy_from(&rhs.rows(0, n));
+        let n = r.len();
+        red.rhs[..n].copy_from_slice(r.as_slice());
+        red.rhs[n..nn].fill(0.0);
+        lu_solve(&red.lu, nn, &red.piv, &mut red.rhs[..nn]);
+        r.as_mut_slice().copy_from_slice(&red.rhs[..n]);
         Ok(())
     }
 
     fn admissible(&mut self, s: &State) -> Result<(), String> {
-        self.red.expand_once(s);
-        self.sim.admissible(&self.red.full)
+        reduced_admissible(self.sim, self.red, s)
     }
 
     /// The drift measure is the speed, a physical coordinate of both models.
@@ -306,10 +482,10 @@ impl Dynamics for Reduced<'_> {
         self.sim.drift(q, v)
     }
 
+    /// The energy ledger on the reduced state ([`ReducedOps::powers`]).
     fn accepted(&mut self, h: f64, _from: &State, to: &State) {
-        self.red.expand_once(to);
-        let full = &self.red.full;
-        self.sim.accepted(h, full, full);
+        let (p1, pull1) = reduced_powers(self.sim, self.red, to);
+        self.sim.account(h, p1, pull1);
     }
 }
 
@@ -346,34 +522,128 @@ impl RimSim {
         self.reduction.as_ref().map(|r| &*r.basis)
     }
 
-    /// Run `f` on the reduced equations with the reduced state projected from the physical one,
-    /// and write the physical state T z back (also when `f` fails: the state of the last
-    /// completed sub-step).
+    /// Whether the integrated state holds the reduced coordinates.
+    #[cfg(test)]
+    pub(super) fn state_is_reduced(&self) -> bool {
+        self.reduction.as_ref().is_some_and(|r| r.active)
+    }
+
+    /// The number of second-order coordinates of the integrated state: the reduced DOFs of a
+    /// reduced rim, the physical ones otherwise.
+    pub(super) fn state_dofs(&self) -> usize {
+        self.reduction.as_ref().map_or(self.model.ndof(), |r| r.basis.dim())
+    }
+
+    /// The physical state (hub-frame q = T z of a reduced rim, reconstructed; the state itself
+    /// otherwise).
+    pub fn physical_state(&self) -> Cow<'_, State> {
+        match &self.reduction {
+            Some(r) if r.active => Cow::Owned(r.expand(&self.int.state)),
+            _ => Cow::Borrowed(&self.int.state),
+        }
+    }
+
+    /// Write the integration (the reduced rim's in its reduced coordinates, a physical state
+    /// not yet projected projected here).
+    pub(super) fn save_integration(&self, w: &mut crate::bytes::Writer) {
+        match &self.reduction {
+            Some(r) if !r.active => {
+                r.project(&self.int.state).save(w);
+                self.int.stepper.save(w);
+            }
+            _ => self.int.save(w),
+        }
+    }
+
+    /// A physical state becomes the integrated one (the reduced rim leaves its coordinates
+    /// until the next consistent start or step projects it).
+    pub(super) fn set_physical_state(&mut self, s: State) {
+        if let Some(r) = self.reduction.as_mut() {
+            r.active = false;
+        }
+        self.int.state = s;
+    }
+
+    /// The reduced rim enters its coordinates: the physical state set up by the start (or
+    /// given by [`RimSim::set_state`], an analysis) is projected, z = Pq (exact on span T),
+    /// once.
+    fn enter_reduced(&mut self) {
+        if let Some(r) = self.reduction.as_mut() {
+            if !r.active {
+                self.int.state = r.project(&self.int.state);
+                r.active = true;
+            }
+        }
+    }
+
+    /// w̄ of the integrated state (either coordinates).
+    pub(super) fn mean_face_now(&self) -> f64 {
+        let q = &self.int.state.x.q;
+        match &self.reduction {
+            Some(r) if r.active => r.mean_face(q),
+            _ => self.speed.mean_face(q),
+        }
+    }
+
+    /// The ledger's powers and pull state at the integrated state (either coordinates).
+    pub(super) fn powers_now(&mut self) -> (Powers, Option<(f64, f64)>) {
+        match self.reduction.take() {
+            Some(mut red) if red.active => {
+                let st = std::mem::take(&mut self.int.state);
+                let (pw, pull) = reduced_powers(self, &mut red, &st);
+                self.int.state = st;
+                self.reduction = Some(red);
+                (pw, Some(pull))
+            }
+            red => {
+                self.reduction = red;
+                let st = std::mem::take(&mut self.int.state);
+                let (d, c) = self.drive_at(&st.x.q, &st.x.v, &st.y, st.t);
+                let pw = self.powers_at(&st.x.q, &st.x.v, st.theta, &d);
+                let pull = self.pull_state_of(c.as_ref(), &st.x.q, st.theta);
+                self.int.state = st;
+                (pw, Some(pull))
+            }
+        }
+    }
+
+    /// [`Dynamics::admissible`] of the integrated state (either coordinates).
+    pub(super) fn admissible_state(&mut self) -> Result<(), String> {
+        match self.reduction.take() {
+            Some(mut red) if red.active => {
+                let st = std::mem::take(&mut self.int.state);
+                let r = reduced_admissible(self, &mut red, &st);
+                self.int.state = st;
+                self.reduction = Some(red);
+                r
+            }
+            red => {
+                self.reduction = red;
+                self.admissible_now()
+            }
+        }
+    }
+
+    /// Run `f` on the reduced equations with the integrated (reduced) state.
     pub(super) fn with_reduced<T>(
         &mut self,
-        mut red: Box<Reduction>,
         f: impl FnOnce(&mut Stepper, &mut dyn Dynamics, &mut State) -> T,
-    ) -> T {
-        let of = (self.speed.excitation, self.speed.omega_ref);
-        if red.ops.as_ref().is_none_or(|o| o.of != of) {
-            red.ops = Some(Arc::new(ReducedOps::new(&self.speed, &red.basis, &self.model.p)));
-        }
+    ) -> Option<T> {
+        self.enter_reduced();
+        let mut red = self.reduction.take()?;
+        red.refresh_ops(&self.speed);
         let mut int = std::mem::take(&mut self.int);
-        let mut z = std::mem::take(&mut red.z);
-        Reduction::project(&red.basis, &int.state, &mut z);
         let out = f(
             &mut int.stepper,
             &mut Reduced {
                 sim: self,
                 red: &mut red,
             },
-            &mut z,
+            &mut int.state,
         );
-        Reduction::expand(&red.basis, &z, &mut int.state);
-        red.z = z;
         self.int = int;
         self.reduction = Some(red);
-        out
+        Some(out)
     }
 }
 
@@ -382,7 +652,8 @@ mod tests {
     use super::*;
 
     /// The tangent from the projected operators is TᵀJT of the full tangent (to round-off),
-    /// with the salient-pole drive (prototype) and Paper B's torque law (paper_b).
+    /// with the salient-pole drive (prototype), Paper B's torque law (paper_b) and the
+    /// tilting-pad film on the hub (prototype_tilting_pad).
     fn tangents_agree(preset: &str) {
         let m = crate::machine::Machine::load(preset, None).unwrap();
         let mut v = m.resolved_values();
@@ -403,28 +674,17 @@ mod tests {
         for _ in 0..20 {
             s.step(1e-3, &inputs).unwrap();
         }
+        assert!(s.state_is_reduced());
         let mut red = s.reduction.take().unwrap();
-        let mut z = State::zeros(red.basis.dim(), s.m());
-        Reduction::project(&red.basis, &s.int.state, &mut z);
-        let p = Point {
-            t: z.t,
-            theta: z.theta,
-            omega_ref: Dynamics::reference_speed(&s),
-            u: Dynamics::inputs_at(&s, z.t),
-            q: z.x.q.clone(),
-            v: z.x.v.clone(),
-            a: z.x.a.clone(),
-            y: z.y.clone(),
-            yd: z.yd.clone(),
-        };
+        let z = s.int.state.clone();
+        let p = Point::of_state(&s, &z, z.theta);
         let c = crate::solver::stepper::Scheme::default().coefficients(1e-3);
-        let ops = red.ops.clone().unwrap();
         let mut r = Reduced {
             sim: &mut s,
             red: &mut red,
         };
-        let a = r.tangent_by_operators(&ops, &p, &c);
-        let b = r.tangent_by_projection(&p, &c).unwrap();
+        let a = r.tangent_matrix(&p, &c, true);
+        let b = r.tangent_matrix(&p, &c, false);
         let err = (&a - &b).amax() / b.amax();
         assert!(
             err < 1e-12,
@@ -441,6 +701,13 @@ mod tests {
                 );
             }
         }
+        // the residual by the operators is Tᵀ R(Tz)
+        let fast = r.residual(&p).unwrap();
+        r.red.galerkin = true;
+        let reference = r.residual(&p).unwrap();
+        let scale = reference.amax();
+        let err = (&fast - &reference).amax() / scale;
+        assert!(err < 1e-10, "{preset}: operators' residual off by {err:e} of its largest entry");
     }
 
     #[test]
@@ -451,5 +718,24 @@ mod tests {
     #[test]
     fn operators_tangent_is_the_projected_tangent_paper_b() {
         tangents_agree("paper_b");
+    }
+
+    #[test]
+    fn operators_tangent_is_the_projected_tangent_tilting_pad() {
+        tangents_agree("prototype_tilting_pad");
+    }
+
+    /// The in-place LU solves a dense system to round-off.
+    #[test]
+    fn the_dense_lu_solves() {
+        let n = 7;
+        let a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0 + if i == j { 20.0 } else { 0.0 });
+        let x = DVector::from_fn(n, |i, _| i as f64 - 2.5);
+        let mut b = (&a * &x).as_slice().to_vec();
+        let (mut lu, mut piv) = (a.as_slice().to_vec(), vec![0; n]);
+        lu_in_place(&mut lu, n, &mut piv, 1e-14).unwrap();
+        lu_solve(&lu, n, &piv, &mut b);
+        let err = b.iter().zip(x.iter()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(err < 1e-12, "{err:e}");
     }
 }
