@@ -1,6 +1,7 @@
 //! A tangent kept across communication steps (`Reuse::AcrossSteps`) under inputs that move at
 //! every step: a state saved mid-run and restored (in the same and in a fresh simulation)
-//! continues bit for bit, for every preset. The stepper's saved linearisation point carries
+//! continues bit for bit, for every preset and for the flexible-rim presets reduced
+//! (`rim.reduction = modal`, whose state is in its reduced coordinates). The stepper's saved linearisation point carries
 //! the machine's inputs at that point, so that the restored run refactorises exactly the
 //! tangent of the straight run although the step after the restore has other inputs.
 
@@ -28,9 +29,18 @@ fn moving_inputs(k: usize, t_rated: f64) -> (Inputs, InputRates) {
     (inputs, rates)
 }
 
+/// A preset, or `NAME+reduced`: the flexible-rim preset with `rim.reduction = modal`.
 fn build(name: &str) -> Box<dyn MachineSim> {
-    let m = Machine::load(name, None).unwrap();
-    sim::build(&m, &m.resolved_values()).unwrap()
+    let (preset, reduced) = match name.strip_suffix("+reduced") {
+        Some(p) => (p, true),
+        None => (name, false),
+    };
+    let m = Machine::load(preset, None).unwrap();
+    let mut v = m.resolved_values();
+    if reduced {
+        v.set("rim.reduction", 1.0);
+    }
+    sim::build(&m, &v).unwrap()
 }
 
 fn run(s: &mut dyn MachineSim, from: usize, to: usize, h: f64, t_rated: f64) -> Vec<Vec<u64>> {
@@ -48,7 +58,8 @@ fn run(s: &mut dyn MachineSim, from: usize, to: usize, h: f64, t_rated: f64) -> 
 
 #[test]
 fn a_restored_state_continues_bit_for_bit_under_inputs_that_move_at_every_step() {
-    for (name, _) in PRESETS {
+    let reduced = ["prototype+reduced", "paper_b+reduced", "prototype_tilting_pad+reduced"];
+    for name in PRESETS.iter().map(|(n, _)| *n).chain(reduced) {
         let mut a = build(name);
         // a modest torque the machine carries: the start's torque scale from a first run
         let t_rated = {

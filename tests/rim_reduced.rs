@@ -327,3 +327,91 @@ fn projected_operators_reproduce_the_galerkin_projection() {
         }
     }
 }
+
+/// The n = 3 content a₃ = (2/n_r) Σ_i u_i e^{−3iθ_i} of the physical ring's radial
+/// displacements.
+fn ring_wave3(s: &hydrogenerator::sim::rim::RimSim) -> num_complex::Complex64 {
+    let st = s.physical_state();
+    let nr = s.model.nr;
+    (0..nr)
+        .map(|i| {
+            let th = 2.0 * std::f64::consts::PI * i as f64 / nr as f64;
+            num_complex::Complex64::from_polar(st.x.q[hydrogenerator::mechanics::rim::dof::u(i)], -3.0 * th)
+        })
+        .sum::<num_complex::Complex64>()
+        * (2.0 / nr as f64)
+}
+
+/// The ring's own modes rung: the unstressed prototype released at synchronous speed under a
+/// three-lobe stator shape takes the n = 3 part of the pull at once, so that the ring rings
+/// at its lowest (n = 3, 77 Hz) modes about the quasi-static response — a dynamic response the
+/// static corrections cannot carry (the validation cases above load the ring far below it).
+/// Checked: the full model's a₃(t) has its spectral peak above 20 Hz at the n = 3 mode; the
+/// reduced model follows it, and its error falls as modes are added.
+#[test]
+fn the_reduced_rim_follows_the_ring_modes_when_they_are_rung() {
+    use hydrogenerator::sim::MachineSim;
+    let shapes = "[shapes.stator.upper]\nharmonics = [[3, 5e-4, 0.0]]\n[shapes.stator.lower]\nharmonics = [[3, 5e-4, 0.0]]\n";
+    let m = machine("prototype", shapes);
+    let n = 400;
+    let run = |modes: Option<usize>| {
+        let mut v = m.resolved_values();
+        v.set("init.steady_state", 0.0);
+        if let Some(r) = modes {
+            v.set("rim.reduction", 1.0);
+            v.set("rim.modes", r as f64);
+        }
+        let settings = hydrogenerator::sim::SolverSettings::from_values(&v).unwrap();
+        let mut s = hydrogenerator::sim::rim::build_rim(&m, &v, settings).unwrap();
+        s.initialize(0.0, &at(0.0)).unwrap();
+        let mut a3 = vec![ring_wave3(&s)];
+        let mut gap = vec![s.outputs().airgap_min];
+        for _ in 0..n {
+            s.step(H, &at(0.0)).unwrap();
+            a3.push(ring_wave3(&s));
+            gap.push(s.outputs().airgap_min);
+        }
+        (a3, gap)
+    };
+    let (a3, gap) = run(None);
+    // the spectrum of the n = 3 content over the run: its peak above 20 Hz is the ring mode
+    let mean = a3.iter().sum::<num_complex::Complex64>() / a3.len() as f64;
+    let amplitude = |f: f64| {
+        a3.iter()
+            .enumerate()
+            .map(|(k, z)| (z - mean) * num_complex::Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * f * k as f64 * H))
+            .sum::<num_complex::Complex64>()
+            .norm()
+            * (2.0 / a3.len() as f64)
+    };
+    let (f_peak, a_peak) = (20..=300)
+        .map(|f| (f as f64, amplitude(f as f64)))
+        .fold((0.0, 0.0), |b, x| if x.1 > b.1 { x } else { b });
+    let scale = a3.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    println!(
+        "REDUCED| ring modes rung: spectral peak of a₃ above 20 Hz at {f_peak} Hz, amplitude {a_peak:.3e} m of max |a₃| {scale:.3e} m"
+    );
+    assert!(
+        (60.0..=95.0).contains(&f_peak),
+        "the n = 3 content peaks at {f_peak} Hz, not at the n = 3 ring mode (77 Hz)"
+    );
+    assert!(
+        a_peak > 0.05 * scale,
+        "the ring mode is hardly rung: {a_peak:.3e} m of {scale:.3e} m"
+    );
+    let gap0 = m.resolved_values().0["stator.radius"] - m.resolved_values().0["pole.face_radius"];
+    let gap_scale = gap.iter().map(|g| (g - gap0).abs()).fold(0.0, f64::max);
+    let mut errors = Vec::new();
+    for r in [1usize, 2, 4, 14, 24, 48] {
+        let (b3, bgap) = run(Some(r));
+        let e3 = a3.iter().zip(&b3).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max) / scale;
+        let eg = gap.iter().zip(&bgap).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / gap_scale;
+        println!("REDUCED| ring modes rung | r = {r} | n = 3 content {e3:.3e} | min air gap {eg:.3e} |");
+        errors.push((r, e3.max(eg)));
+    }
+    let at_r = |r: usize| errors.iter().find(|e| e.0 == r).unwrap().1;
+    assert!(at_r(14) <= 5e-3, "r = 14: error {:.3e} above 0.5 %", at_r(14));
+    // one mode of the n = 3 pair is not enough; the error does not grow beyond the default
+    assert!(at_r(1) > 10.0 * at_r(14), "r = 1: {:.3e}, r = 14: {:.3e}", at_r(1), at_r(14));
+    assert!(at_r(48) <= 1.05 * at_r(14), "r = 48: {:.3e}, r = 14: {:.3e}", at_r(48), at_r(14));
+}

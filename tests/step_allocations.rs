@@ -2,7 +2,7 @@
 //! that counts the allocations of the calling thread. The rigid machines (on linear bearings
 //! with the salient-pole model's states, and on tilting pads), the Paper A rig and the
 //! flexible rim with the linear laws (the default machine with the salient-pole model, and
-//! `paper_b`) run on fixed-size kernels, work buffers and the stepper's buffers: a step
+//! `paper_b`, full and reduced) run on fixed-size kernels, work buffers and the stepper's buffers: a step
 //! allocates nothing. The flexible rim on tilting pads (its film's state force) still builds
 //! vectors: its count is printed, and bounded so that it cannot grow with the number of steps.
 
@@ -84,6 +84,10 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
         ),
         ("prototype", &[][..]),
         ("paper_b", &[][..]),
+        // the reduced rim (rim.reduction = modal): its projected operators, pole rows and
+        // dense tangent in buffers kept by the simulation
+        ("prototype", &[("rim.reduction", 1.0)][..]),
+        ("paper_b", &[("rim.reduction", 1.0)][..]),
     ] {
         for h in [1e-3, 1e-2] {
             let n = per_step(name, set, h, 20);
