@@ -351,7 +351,8 @@ fn ring_wave3(s: &hydrogenerator::sim::rim::RimSim) -> num_complex::Complex64 {
 #[test]
 fn the_reduced_rim_follows_the_ring_modes_when_they_are_rung() {
     use hydrogenerator::sim::MachineSim;
-    let shapes = "[shapes.stator.upper]\nharmonics = [[3, 5e-4, 0.0]]\n[shapes.stator.lower]\nharmonics = [[3, 5e-4, 0.0]]\n";
+    let shapes =
+        "[shapes.stator.upper]\nharmonics = [[3, 5e-4, 0.0]]\n[shapes.stator.lower]\nharmonics = [[3, 5e-4, 0.0]]\n";
     let m = machine("prototype", shapes);
     let n = 400;
     let run = |modes: Option<usize>| {
@@ -379,7 +380,9 @@ fn the_reduced_rim_follows_the_ring_modes_when_they_are_rung() {
     let amplitude = |f: f64| {
         a3.iter()
             .enumerate()
-            .map(|(k, z)| (z - mean) * num_complex::Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * f * k as f64 * H))
+            .map(|(k, z)| {
+                (z - mean) * num_complex::Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * f * k as f64 * H)
+            })
             .sum::<num_complex::Complex64>()
             .norm()
             * (2.0 / a3.len() as f64)
@@ -412,6 +415,16 @@ fn the_reduced_rim_follows_the_ring_modes_when_they_are_rung() {
     let at_r = |r: usize| errors.iter().find(|e| e.0 == r).unwrap().1;
     assert!(at_r(14) <= 5e-3, "r = 14: error {:.3e} above 0.5 %", at_r(14));
     // one mode of the n = 3 pair is not enough; the error does not grow beyond the default
-    assert!(at_r(1) > 10.0 * at_r(14), "r = 1: {:.3e}, r = 14: {:.3e}", at_r(1), at_r(14));
-    assert!(at_r(48) <= 1.05 * at_r(14), "r = 48: {:.3e}, r = 14: {:.3e}", at_r(48), at_r(14));
+    assert!(
+        at_r(1) > 10.0 * at_r(14),
+        "r = 1: {:.3e}, r = 14: {:.3e}",
+        at_r(1),
+        at_r(14)
+    );
+    assert!(
+        at_r(48) <= 1.05 * at_r(14),
+        "r = 48: {:.3e}, r = 14: {:.3e}",
+        at_r(48),
+        at_r(14)
+    );
 }

@@ -280,7 +280,10 @@ pub fn orbit_decay(
     for k in 1..=periods {
         last.clear();
         for _ in 0..steps {
-            last.push(relative(&run.equations().state_now(), &reference.equations().state_now()));
+            last.push(relative(
+                &run.equations().state_now(),
+                &reference.equations().state_now(),
+            ));
             reference
                 .step(h, &inputs)
                 .map_err(|e| AnalysisError::Residual(format!("orbit decay, reference run: {e}")))?;

@@ -369,7 +369,8 @@ impl RimSim {
     fn drive_now(&self) -> Drive {
         let st = &self.int.state;
         let u = self.path.at_time(st.t);
-        self.drive_from(self.mean_face_now(), st.x.q[SLOT], st.x.v[SLOT], &st.y, &u).0
+        self.drive_from(self.mean_face_now(), st.x.q[SLOT], st.x.v[SLOT], &st.y, &u)
+            .0
     }
 
     /// Rotor speed Ω [rad/s].
@@ -1013,7 +1014,8 @@ impl super::equations::Equations for RimSim {
             let t = s.t;
             self.set_physical_state(s);
             self.int.stepper.invalidate();
-            self.make_consistent().map_err(|reason| SimError::Discard { time: t, reason })?;
+            self.make_consistent()
+                .map_err(|reason| SimError::Discard { time: t, reason })?;
         } else {
             super::equations::replace_integrated(self, s)?;
         }

@@ -179,14 +179,30 @@ fn gap_iter_in<'a, P: AsRef<[PoleDirection]> + 'a>(
     let e = (c * xs + s * ys, -s * xs + c * ys);
     (0..p.pole_count).map(move |j| {
         let pole = poles.as_ref()[j];
-        gap_of(p, pole, j, e, [u[dof::XI], u[dof::ETA]], u[dof::u(p.pole_node(j))], rotor_angle)
+        gap_of(
+            p,
+            pole,
+            j,
+            e,
+            [u[dof::XI], u[dof::ETA]],
+            u[dof::u(p.pole_node(j))],
+            rotor_angle,
+        )
     })
 }
 
 /// The gap of pole j and its stator-frame angle from the eccentricity `e` on the rotating
 /// axes, the hub displacement and the radial displacement of the pole's node.
 #[inline]
-fn gap_of(p: &RimParams, pole: PoleDirection, j: usize, e: (f64, f64), hub: [f64; 2], u_j: f64, rotor_angle: f64) -> (f64, f64) {
+fn gap_of(
+    p: &RimParams,
+    pole: PoleDirection,
+    j: usize,
+    e: (f64, f64),
+    hub: [f64; 2],
+    u_j: f64,
+    rotor_angle: f64,
+) -> (f64, f64) {
     let PoleDirection { angle: th, er } = pole;
     let alpha = (th + rotor_angle).rem_euclid(2.0 * std::f64::consts::PI);
     let radial = (e.0 + hub[0]) * er[0] + (e.1 + hub[1]) * er[1] + u_j;

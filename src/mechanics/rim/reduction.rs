@@ -748,7 +748,14 @@ impl ReducedOps {
     /// The powers of [`SpeedModel::powers_with`] at the reduced state (z, ż): the dissipation
     /// żᵀC_rż (rotor slot out) and the bearing's, the pole forces' power on the deformation
     /// Σ_j F_t,j (b_jᵀTż), T_hyd Ω and T_el Ω.
-    pub fn powers(&self, speed: &SpeedModel, z: &[f64], zd: &[f64], d: &super::speed::Drive, w: &mut OpsWork) -> super::speed::Powers {
+    pub fn powers(
+        &self,
+        speed: &SpeedModel,
+        z: &[f64],
+        zd: &[f64],
+        d: &super::speed::Drive,
+        w: &mut OpsWork,
+    ) -> super::speed::Powers {
         use super::speed::SLOT;
         let k = self.dim();
         let np = self.faces.nrows();

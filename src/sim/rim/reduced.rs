@@ -60,6 +60,11 @@ pub(crate) struct Reduction {
     proj: DVector<f64>,
     /// The pole nodes' radial displacements of the gap check.
     pole_u: Vec<f64>,
+    /// A lower bound of every pole's gap at the undeformed, centred rotor (bore less the
+    /// largest stator and rotor shape deviations less the face radius), and per reduced
+    /// coordinate the largest |radial row| over the poles: the gap check's cheap bound.
+    static_gap: f64,
+    radial_bound: Vec<f64>,
     /// The mechanical block of the tangent (k × k).
     jm: DMatrix<f64>,
     /// The factorised bordered tangent (column-major, `dim` × `dim`, 0: none), its pivots,
@@ -73,10 +78,15 @@ pub(crate) struct Reduction {
 }
 
 impl Reduction {
-    pub fn new(basis: RimBasis, m: usize) -> Self {
+    pub fn new(basis: RimBasis, p: &RimParams, m: usize) -> Self {
         let (n, k) = (basis.n, basis.dim());
         let np = basis.faces.nrows();
+        let stator: f64 = p.shapes.stator.iter().map(|&(_, a, b)| a.hypot(b)).sum();
+        let rotor = (0..np).map(|j| p.shapes.rotor(j)).fold(0.0, f64::max);
+        let radial_bound = (0..k).map(|i| basis.radial.column(i).amax()).collect();
         Reduction {
+            static_gap: p.stator_radius - stator - p.pole_face_radius - rotor,
+            radial_bound,
             active: false,
             ops: None,
             galerkin: false,
@@ -253,13 +263,23 @@ fn reduced_powers(sim: &RimSim, red: &mut Reduction, s: &State) -> (Powers, (f64
 /// coordinates and the pole rows of T, the journal inside the bearing maps.
 fn reduced_admissible(sim: &RimSim, red: &mut Reduction, s: &State) -> Result<(), String> {
     let z = &s.x.q;
-    let b = &red.basis;
-    red.pole_u.fill(0.0);
-    add_mul(&b.radial, z.as_slice(), &mut red.pole_u);
-    let u = &red.pole_u;
-    if let Some((g, a)) =
-        magnetic::first_closed_gap_of(&sim.model.p, &sim.work.poles, [z[dof::XI], z[dof::ETA]], |j| u[j], s.theta)
-    {
+    let p = &sim.model.p;
+    // every gap is at least the static bound less |e_s| + |h| + max_j |u_j| (the rows' bound):
+    // the pole rows are formed only when that bound does not keep the gaps open
+    let ring = z
+        .iter()
+        .zip(&red.radial_bound)
+        .fold(0.0, |acc, (x, b)| acc + x.abs() * b);
+    let bound = red.static_gap - p.eccentricity[0].hypot(p.eccentricity[1]) - z[dof::XI].hypot(z[dof::ETA]) - ring;
+    let closed = if bound > 1e-6 * p.air_gap() {
+        None
+    } else {
+        red.pole_u.fill(0.0);
+        add_mul(&red.basis.radial, z.as_slice(), &mut red.pole_u);
+        let u = &red.pole_u;
+        magnetic::first_closed_gap_of(p, &sim.work.poles, [z[dof::XI], z[dof::ETA]], |j| u[j], s.theta)
+    };
+    if let Some((g, a)) = closed {
         return Err(format!(
             "rotor-stator contact: air gap {g:.4e} m at stator angle {a:.4} rad; the linear model is not valid"
         ));
@@ -273,7 +293,11 @@ fn reduced_admissible(sim: &RimSim, red: &mut Reduction, s: &State) -> Result<()
 impl Reduced<'_> {
     /// The mechanical block of the reduced tangent into `red.jm` from the projected operators
     /// ([`ReducedOps::effective_into`], the film's hub block added), and the electrical border.
-    fn tangent_by_operators(&mut self, p: &Point, c: &Coefficients) -> Result<Option<super::electrical::Border>, String> {
+    fn tangent_by_operators(
+        &mut self,
+        p: &Point,
+        c: &Coefficients,
+    ) -> Result<Option<super::electrical::Border>, String> {
         let sim = &*self.sim;
         let red = &mut *self.red;
         let (d, cp) = sim.drive_from(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
@@ -307,7 +331,11 @@ impl Reduced<'_> {
 
     /// The reduced tangent TᵀJT of the full tangent (every law's, the state forces included)
     /// into `red.jm`, and the projected electrical border.
-    fn tangent_by_projection(&mut self, p: &Point, c: &Coefficients) -> Result<Option<super::electrical::Border>, String> {
+    fn tangent_by_projection(
+        &mut self,
+        p: &Point,
+        c: &Coefficients,
+    ) -> Result<Option<super::electrical::Border>, String> {
         self.red.expand_point(p);
         let red = &mut *self.red;
         let at = &red.point;
@@ -501,7 +529,7 @@ impl RimSim {
                         "rim.reduction = modal: {e}"
                     )))
                 })?;
-                Some(Box::new(Reduction::new(basis, self.m())))
+                Some(Box::new(Reduction::new(basis, &self.model.p, self.m())))
             }
         };
         Ok(self)
@@ -661,7 +689,12 @@ mod tests {
             ("rim.reduction", 1.0),
             ("unbalance.mass", 300.0),
             ("unbalance.radius", 4.0),
-            ("stator.eccentricity_x", 1e-3),
+            // (on tilting pads an eccentric stator's pull of 1 mm is more than the full model's
+            // start converges under: the films carry the rotor off-centre)
+            (
+                "stator.eccentricity_x",
+                if preset == "prototype_tilting_pad" { 0.0 } else { 1e-3 },
+            ),
         ] {
             v.set(k, x);
         }
@@ -701,13 +734,20 @@ mod tests {
                 );
             }
         }
-        // the residual by the operators is Tᵀ R(Tz)
+        // the residual by the operators is Tᵀ R(Tz), at the point with its acceleration removed
+        // (on the trajectory the residual is round-off of the terms that cancel in it)
+        let mut p = p;
+        p.a.fill(0.0);
+        p.yd.fill(0.0);
         let fast = r.residual(&p).unwrap();
         r.red.galerkin = true;
         let reference = r.residual(&p).unwrap();
         let scale = reference.amax();
         let err = (&fast - &reference).amax() / scale;
-        assert!(err < 1e-10, "{preset}: operators' residual off by {err:e} of its largest entry");
+        assert!(
+            err < 1e-10,
+            "{preset}: operators' residual off by {err:e} of its largest entry"
+        );
     }
 
     #[test]
@@ -729,7 +769,9 @@ mod tests {
     #[test]
     fn the_dense_lu_solves() {
         let n = 7;
-        let a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0 + if i == j { 20.0 } else { 0.0 });
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            ((i * 7 + j * 3) % 11) as f64 - 5.0 + if i == j { 20.0 } else { 0.0 }
+        });
         let x = DVector::from_fn(n, |i, _| i as f64 - 2.5);
         let mut b = (&a * &x).as_slice().to_vec();
         let (mut lu, mut piv) = (a.as_slice().to_vec(), vec![0; n]);
