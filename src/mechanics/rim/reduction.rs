@@ -376,9 +376,51 @@ pub fn mul_to(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
     add_mul(a, x, y);
 }
 
+/// aᵀb over the shorter length, in four interleaved partial sums (so that the compiler can
+/// keep them in vector registers; their order is fixed, so the result is too).
 #[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(0.0, |s, (x, y)| s + x * y)
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut ca, mut cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let mut s = [0.0f64; 4];
+    for (x, y) in (&mut ca).zip(&mut cb) {
+        s[0] += x[0] * y[0];
+        s[1] += x[1] * y[1];
+        s[2] += x[2] * y[2];
+        s[3] += x[3] * y[3];
+    }
+    let mut r = (s[0] + s[2]) + (s[1] + s[3]);
+    for (x, y) in ca.remainder().iter().zip(cb.remainder()) {
+        r += x * y;
+    }
+    r
+}
+
+/// y = A x from the transpose `at` = Aᵀ (column i of `at` is row i of A, contiguous): one
+/// [`dot`] per row.
+#[inline]
+pub fn mul_to_t(at: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
+    let n = at.nrows();
+    if n == 0 {
+        y.fill(0.0);
+        return;
+    }
+    for (yi, row) in y.iter_mut().zip(at.as_slice().chunks_exact(n)) {
+        *yi = dot(row, x);
+    }
+}
+
+/// y += A x from the transpose `at` ([`mul_to_t`]).
+#[inline]
+pub fn add_mul_t(at: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
+    let n = at.nrows();
+    if n == 0 {
+        return;
+    }
+    for (yi, row) in y.iter_mut().zip(at.as_slice().chunks_exact(n)) {
+        *yi += dot(row, x);
+    }
 }
 
 /// Work vectors of the projected operators (sizes k and n_p; contents never outlive a call),
@@ -455,6 +497,22 @@ pub struct ReducedOps {
     rows_cols: DMatrix<f64>,
     /// w̄ = face_meanᵀz.
     pub face_mean: DVector<f64>,
+    /// The transposes of the operators multiplied by vectors (rows contiguous: [`mul_to_t`]).
+    t: Transposed,
+}
+
+/// The transposes of [`ReducedOps`]' matrices, for their products with vectors.
+#[derive(Clone, Debug)]
+struct Transposed {
+    m: DMatrix<f64>,
+    c: DMatrix<f64>,
+    k: DMatrix<f64>,
+    g: DMatrix<f64>,
+    mc: DMatrix<f64>,
+    kmag1: DMatrix<f64>,
+    pf: DMatrix<f64>,
+    faces: DMatrix<f64>,
+    loads: DMatrix<f64>,
 }
 
 impl ReducedOps {
@@ -488,7 +546,7 @@ impl ReducedOps {
         rows.row_mut(SLOT).add_scalar_mut(rp);
         let mut cols = faces.transpose();
         cols.row_mut(SLOT).add_scalar_mut(rp);
-        ReducedOps {
+        let mut ops = ReducedOps {
             of: (speed.excitation, speed.omega_ref),
             m: project(&speed.m),
             c: project(&speed.c_struct),
@@ -511,7 +569,30 @@ impl ReducedOps {
             faces,
             loads,
             face_mean: basis.face_mean.clone(),
-        }
+            t: Transposed {
+                m: DMatrix::zeros(0, 0),
+                c: DMatrix::zeros(0, 0),
+                k: DMatrix::zeros(0, 0),
+                g: DMatrix::zeros(0, 0),
+                mc: DMatrix::zeros(0, 0),
+                kmag1: DMatrix::zeros(0, 0),
+                pf: DMatrix::zeros(0, 0),
+                faces: DMatrix::zeros(0, 0),
+                loads: DMatrix::zeros(0, 0),
+            },
+        };
+        ops.t = Transposed {
+            m: ops.m.transpose(),
+            c: ops.c.transpose(),
+            k: ops.k.transpose(),
+            g: ops.g.transpose(),
+            mc: ops.mc.transpose(),
+            kmag1: ops.kmag1.transpose(),
+            pf: ops.pf.transpose(),
+            faces: ops.faces.transpose(),
+            loads: ops.loads.transpose(),
+        };
+        ops
     }
 
     /// Reduced DOFs.
@@ -555,12 +636,12 @@ impl ReducedOps {
         let r = &mut r[..k];
         let omega = d.omega_s + zd[SLOT];
         let domega = zdd[SLOT];
-        mul_to(&self.g, z, &mut w.gu);
-        mul_to(&self.mc, z, &mut w.mq);
-        mul_to(&self.m, zdd, r);
-        add_mul(&self.c, zd, r);
-        add_mul(&self.k, z, r);
-        mul_to(&self.g, zd, &mut w.t);
+        mul_to_t(&self.t.g, z, &mut w.gu);
+        mul_to_t(&self.t.mc, z, &mut w.mq);
+        mul_to_t(&self.t.m, zdd, r);
+        add_mul_t(&self.t.c, zd, r);
+        add_mul_t(&self.t.k, z, r);
+        mul_to_t(&self.t.g, zd, &mut w.t);
         let (w2, o2) = (2.0 * omega, omega * omega);
         for i in 0..k {
             w.e_gu[i] = self.e0[i] + w.gu[i];
@@ -586,7 +667,7 @@ impl ReducedOps {
                 Some(e) => {
                     // F_t,j = −(a + b(w_j − w̄))/R_p: the load −(a/R_p)Σb_j − (b/R_p)(Pz − w̄Σb_j)
                     let (a, b) = (e.torque / np as f64, e.stiffness / rp);
-                    mul_to(&self.pf, z, &mut w.t);
+                    mul_to_t(&self.t.pf, z, &mut w.t);
                     for i in 0..k {
                         r[i] += (a * self.load_sum[i] + b * (w.t[i] - e.w_mean * self.load_sum[i])) / rp;
                     }
@@ -594,8 +675,8 @@ impl ReducedOps {
                     tau -= np as f64 * a + b * (sum_w - np as f64 * e.w_mean);
                 }
                 None => {
-                    mul_to(&self.faces, z, &mut w.w);
-                    mul_to(&self.faces, zd, &mut w.wd);
+                    mul_to_t(&self.t.faces, z, &mut w.w);
+                    mul_to_t(&self.t.faces, zd, &mut w.wd);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
                     let mut sum = 0.0;
                     for j in 0..np {
@@ -603,7 +684,7 @@ impl ReducedOps {
                         w.f[j] = -f;
                         sum += f;
                     }
-                    add_mul(&self.loads, &w.f, r);
+                    add_mul_t(&self.t.loads, &w.f, r);
                     tau += rp * sum;
                 }
             }
@@ -611,7 +692,7 @@ impl ReducedOps {
         let j = speed.j0 + 2.0 * dot(self.fc.as_slice(), z) + dot(z, &w.mq);
         r[SLOT] = j * domega + dot(&w.e_gu, zdd) + 2.0 * omega * dot(&w.fc_mq, zd) - tau;
         if let Some(ds) = speed.pull_change(d) {
-            mul_to(&self.kmag1, z, &mut w.t);
+            mul_to_t(&self.t.kmag1, z, &mut w.t);
             for i in 0..k {
                 w.t[i] -= self.fmag1[i];
             }
@@ -652,8 +733,8 @@ impl ReducedOps {
         w.size(k, np);
         let omega = d.omega_s + zd[SLOT];
         let a_s = zdd[SLOT];
-        mul_to(&self.g, z, &mut w.gu);
-        mul_to(&self.mc, z, &mut w.mq);
+        mul_to_t(&self.t.g, z, &mut w.gu);
+        mul_to_t(&self.t.mc, z, &mut w.mq);
         for i in 0..k {
             w.e_gu[i] = self.e0[i] + w.gu[i];
             w.fc_mq[i] = self.fc[i] + w.mq[i];
@@ -711,7 +792,7 @@ impl ReducedOps {
                     }
                 }
                 None => {
-                    mul_to(&self.faces, z, &mut w.w);
+                    mul_to_t(&self.t.faces, z, &mut w.w);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
                     let damper = cv * speed.pole_law.damping / (rp * rp);
                     let (rows, cols) = (self.rows.as_slice(), self.cols.as_slice());
@@ -737,7 +818,7 @@ impl ReducedOps {
                 }
             }
             if pl.d_psi != 0.0 {
-                mul_to(&self.kmag1, z, &mut w.t);
+                mul_to_t(&self.t.kmag1, z, &mut w.t);
                 for i in 0..k {
                     j[(i, SLOT)] += cq * (w.t[i] - self.fmag1[i]) * pl.d_psi;
                 }
@@ -763,7 +844,7 @@ impl ReducedOps {
         let omega = d.omega_s + zd[SLOT];
         w.fs.copy_from_slice(&zd[..k]);
         w.fs[SLOT] = 0.0;
-        mul_to(&self.c, &w.fs, &mut w.t);
+        mul_to_t(&self.t.c, &w.fs, &mut w.t);
         let (x, y) = (z[dof::XI], z[dof::ETA]);
         let (ax, ay) = (zd[dof::XI] - omega * y, zd[dof::ETA] + omega * x);
         let dissipated = dot(&w.fs, &w.t) + speed.bearing_c * (ax * ax + ay * ay);
@@ -774,15 +855,15 @@ impl ReducedOps {
                 Some(e) => {
                     // Σ F_j ℓ_j with F_j = −(a + b(w_j − w̄))/R_p, ℓ = loadsᵀż, Σ w_jℓ_j = żᵀPz
                     let (a, b) = (e.torque / np as f64, e.stiffness / rp);
-                    mul_to(&self.pf, z, &mut w.t);
+                    mul_to_t(&self.t.pf, z, &mut w.t);
                     let (sl, swl) = (dot(self.load_sum.as_slice(), zd), dot(&w.t, zd));
                     let sum_w = dot(self.face_sum.as_slice(), z);
                     sum_f = -(np as f64 * a + b * (sum_w - np as f64 * e.w_mean)) / rp;
                     deformation = -(a * sl + b * (swl - e.w_mean * sl)) / rp;
                 }
                 None => {
-                    mul_to(&self.faces, z, &mut w.w);
-                    mul_to(&self.faces, zd, &mut w.wd);
+                    mul_to_t(&self.t.faces, z, &mut w.w);
+                    mul_to_t(&self.t.faces, zd, &mut w.wd);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
                     for jj in 0..np {
                         let f = -speed.pole_law.torque(psi + w.w[jj] / rp, zd[SLOT] + w.wd[jj] / rp) / rp;
@@ -815,7 +896,7 @@ impl ReducedOps {
             let e = num_complex::Complex64::from_polar(1.0, *s as f64 * theta);
             fs += (0..k).map(|i| (fh[i] * e).re * w.fs[i]).sum::<f64>();
         }
-        mul_to(&self.kmag1, &w.fs, &mut w.t);
+        mul_to_t(&self.t.kmag1, &w.fs, &mut w.t);
         0.5 * dot(&w.fs, &w.t) - dot(self.fmag1.as_slice(), &w.fs) - fs
     }
 }

@@ -31,7 +31,7 @@
 //! equations restricted to span T, energy and all.
 
 use super::*;
-use crate::mechanics::rim::reduction::{add_mul, OpsWork, ReducedOps, RimBasis};
+use crate::mechanics::rim::reduction::{add_mul, dot, OpsWork, ReducedOps, RimBasis};
 use nalgebra::DMatrix;
 use std::borrow::Cow;
 use std::sync::Arc;
@@ -70,6 +70,8 @@ pub(crate) struct Reduction {
     /// The factorised bordered tangent (column-major, `dim` × `dim`, 0: none), its pivots,
     /// the right-hand side of a solve.
     lu: Vec<f64>,
+    /// The factorisation row by row (its transpose), for the solves.
+    lu_rows: Vec<f64>,
     piv: Vec<usize>,
     dim: usize,
     rhs: Vec<f64>,
@@ -98,6 +100,7 @@ impl Reduction {
             pole_u: vec![0.0; np],
             jm: DMatrix::zeros(k, k),
             lu: Vec::new(),
+            lu_rows: Vec::new(),
             piv: Vec::new(),
             dim: 0,
             rhs: Vec::new(),
@@ -203,26 +206,29 @@ fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize], tol: f64) -> Result<(
     Ok(())
 }
 
-/// Solve with the factorisation of [`lu_in_place`]: `b` becomes A⁻¹b.
-fn lu_solve(a: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+/// Solve with the factorisation of [`lu_in_place`] given row by row (`rows`: its transpose,
+/// row i of L\U contiguous): `b` becomes A⁻¹b, by one [`dot`] per row and triangle.
+fn lu_solve(rows: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
     for c in 0..n {
         b.swap(c, piv[c]);
     }
-    for c in 0..n {
-        let x = b[c];
-        if x != 0.0 {
-            for (bi, &l) in b[c + 1..n].iter_mut().zip(&a[c * n + c + 1..c * n + n]) {
-                *bi -= l * x;
-            }
-        }
+    for i in 1..n {
+        let (done, rest) = b.split_at_mut(i);
+        rest[0] -= dot(&rows[i * n..i * n + i], done);
     }
-    for c in (0..n).rev() {
-        b[c] /= a[c + c * n];
-        let x = b[c];
-        if x != 0.0 {
-            for (bi, &u) in b[..c].iter_mut().zip(&a[c * n..c * n + c]) {
-                *bi -= u * x;
-            }
+    for i in (0..n).rev() {
+        let (head, tail) = b.split_at_mut(i + 1);
+        let s = dot(&rows[i * n + i + 1..(i + 1) * n], tail);
+        head[i] = (head[i] - s) / rows[i * n + i];
+    }
+}
+
+/// The transpose of the column-major n × n `a` into `out`.
+fn transpose_into(a: &[f64], n: usize, out: &mut Vec<f64>) {
+    out.resize(n * n, 0.0);
+    for j in 0..n {
+        for i in 0..n {
+            out[i * n + j] = a[i + j * n];
         }
     }
 }
@@ -477,6 +483,7 @@ impl Dynamics for Reduced<'_> {
         let scale = red.lu.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
         lu_in_place(&mut red.lu, nn, &mut red.piv, PIVOT_TOLERANCE * scale)
             .map_err(|(i, u)| format!("reduced effective matrix: singular (pivot {u:e} at row {i})"))?;
+        transpose_into(&red.lu, nn, &mut red.lu_rows);
         red.dim = nn;
         Ok(())
     }
@@ -496,7 +503,7 @@ impl Dynamics for Reduced<'_> {
         let n = r.len();
         red.rhs[..n].copy_from_slice(r.as_slice());
         red.rhs[n..nn].fill(0.0);
-        lu_solve(&red.lu, nn, &red.piv, &mut red.rhs[..nn]);
+        lu_solve(&red.lu_rows, nn, &red.piv, &mut red.rhs[..nn]);
         r.as_mut_slice().copy_from_slice(&red.rhs[..n]);
         Ok(())
     }
@@ -776,7 +783,9 @@ mod tests {
         let mut b = (&a * &x).as_slice().to_vec();
         let (mut lu, mut piv) = (a.as_slice().to_vec(), vec![0; n]);
         lu_in_place(&mut lu, n, &mut piv, 1e-14).unwrap();
-        lu_solve(&lu, n, &piv, &mut b);
+        let mut rows = Vec::new();
+        transpose_into(&lu, n, &mut rows);
+        lu_solve(&rows, n, &piv, &mut b);
         let err = b.iter().zip(x.iter()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(err < 1e-12, "{err:e}");
     }
