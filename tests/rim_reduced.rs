@@ -274,15 +274,17 @@ fn a_restored_reduced_state_continues_bit_for_bit() {
 
 /// The projected operators (the reduced residual without reconstructing the ring) are the
 /// Galerkin projection Tᵀ R(Tz) of the full residual: both runs agree to round-off, with the
-/// salient-pole drive (pull factor and shapes) and with Paper B's torque law and shapes.
+/// salient-pole drive (pull factor and shapes), with Paper B's torque law and shapes, and with
+/// the Maxwell pole law through the pole rows.
 #[test]
 fn projected_operators_reproduce_the_galerkin_projection() {
     use hydrogenerator::sim::MachineSim;
     let shapes = "[shapes.stator.upper]\nharmonics = [[2, 1e-4, 3e-5], [3, -2e-5, 4e-5]]\n[shapes.stator.lower]\nharmonics = [[2, 1e-4, 3e-5]]\n[shapes.rotor.upper]\nvalues = [1e-5, -2e-5, 0.5e-5]\n";
-    for preset in ["prototype", "paper_b"] {
+    for (preset, magnetic) in [("prototype", 0.0), ("paper_b", 0.0), ("prototype", 1.0)] {
         let m = machine(preset, shapes);
         let mut v = m.resolved_values();
         v.set("rim.reduction", 1.0);
+        v.set("magnetic.model", magnetic);
         v.set("unbalance.mass", 300.0);
         v.set("unbalance.radius", 4.0);
         v.set("stator.eccentricity_x", 1e-3);
@@ -314,7 +316,7 @@ fn projected_operators_reproduce_the_galerkin_projection() {
             }
         }
         println!(
-            "REDUCED| operators against Galerkin, {preset}: relative {:?}",
+            "REDUCED| operators against Galerkin, {preset}, magnetic.model = {magnetic}: relative {:?}",
             [0, 1, 2, 3].map(|k| d[k] / scale[k])
         );
         for k in 0..4 {

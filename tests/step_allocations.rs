@@ -85,9 +85,10 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
         ("prototype", &[][..]),
         ("paper_b", &[][..]),
         // the reduced rim (rim.reduction = modal): its projected operators, pole rows and
-        // dense tangent in buffers kept by the simulation
+        // dense tangent in buffers kept by the simulation, the Maxwell law through the pole rows
         ("prototype", &[("rim.reduction", 1.0)][..]),
         ("paper_b", &[("rim.reduction", 1.0)][..]),
+        ("prototype", &[("rim.reduction", 1.0), ("magnetic.model", 1.0)][..]),
     ] {
         for h in [1e-3, 1e-2] {
             let n = per_step(name, set, h, 20);

@@ -267,7 +267,25 @@ impl RimNonlinear {
         theta: f64,
         omega: f64,
         excitation: f64,
+        tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+    ) -> Result<DVector<f64>, String> {
+        self.speed_force_of(p, q, v, theta, omega, excitation, tangent, true)
+    }
+
+    /// [`RimNonlinear::speed_force`], the Maxwell remainder left out unless `maxwell`: the
+    /// bearings' part reads and writes only the hub rows and the rotor slot (ξ, η, ψ), so that
+    /// it applies to any coordinates that keep those three physical (the reduced rim's).
+    #[allow(clippy::too_many_arguments)]
+    pub fn speed_force_of(
+        &self,
+        p: &RimParams,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        theta: f64,
+        omega: f64,
+        excitation: f64,
         mut tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+        maxwell: bool,
     ) -> Result<DVector<f64>, String> {
         let mut r = DVector::zeros(q.len());
         let slot = dof::TWIST;
@@ -322,7 +340,7 @@ impl RimNonlinear {
                 );
             }
         }
-        if let Some(mx) = &p.maxwell {
+        if let Some(mx) = p.maxwell.as_ref().filter(|_| maxwell) {
             let e2 = excitation * excitation;
             for (j, [gap, g1, g2]) in magnetic::gaps_with_slopes(p, q.as_slice(), theta)
                 .into_iter()

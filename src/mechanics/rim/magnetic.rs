@@ -233,31 +233,50 @@ pub fn first_closed_gap_of(
 /// u: (δ_j, ∂δ_j/∂Θ, ∂²δ_j/∂Θ²). Only the stator shape Δs(θ_j + Θ) and the static eccentricity
 /// seen on the rotating axes, R(−Θ)e_s, depend on Θ; δ_j is the gap of [`gaps`].
 pub fn gaps_with_slopes(p: &RimParams, u: &[f64], rotor_angle: f64) -> Vec<[f64; 3]> {
+    let mut out = Vec::with_capacity(p.pole_count);
+    gaps_with_slopes_of(
+        p,
+        [u[dof::XI], u[dof::ETA]],
+        |j| u[dof::u(p.pole_node(j))],
+        rotor_angle,
+        |_, g| out.push(g),
+    );
+    out
+}
+
+/// [`gaps_with_slopes`] from the hub displacement and the radial displacement `u_j(j)` of every
+/// pole's node (the reduced rim's pole rows), each pole's (δ_j, ∂δ_j/∂Θ, ∂²δ_j/∂Θ²) given to
+/// `each(j, ·)` in pole order (no allocation).
+pub fn gaps_with_slopes_of(
+    p: &RimParams,
+    hub: [f64; 2],
+    u_j: impl Fn(usize) -> f64,
+    rotor_angle: f64,
+    mut each: impl FnMut(usize, [f64; 3]),
+) {
     let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
     let [xs, ys] = p.eccentricity;
     // R(−Θ)e_s and its derivatives: d/dΘ (a, b) = (b, −a), d²/dΘ² = −(a, b)
     let e = (c * xs + s * ys, -s * xs + c * ys);
     let e1 = (e.1, -e.0);
-    (0..p.pole_count)
-        .map(|j| {
-            let th = pole_angle(p, j);
-            let (er, _) = polar_basis(th);
-            let alpha = th + rotor_angle;
-            let (mut ds, mut ds1, mut ds2) = (0.0, 0.0, 0.0);
-            for &(k, a, b) in &p.shapes.stator {
-                let kf = k as f64;
-                let (sn, cs) = (kf * alpha).sin_cos();
-                ds += a * cs + b * sn;
-                ds1 += kf * (b * cs - a * sn);
-                ds2 -= kf * kf * (a * cs + b * sn);
-            }
-            let radial = (e.0 + u[dof::XI]) * er[0] + (e.1 + u[dof::ETA]) * er[1] + u[dof::u(p.pole_node(j))];
-            let gap = p.stator_radius + ds - p.pole_face_radius - p.shapes.rotor(j) - radial;
-            let g1 = ds1 - (e1.0 * er[0] + e1.1 * er[1]);
-            let g2 = ds2 + (e.0 * er[0] + e.1 * er[1]);
-            [gap, g1, g2]
-        })
-        .collect()
+    for j in 0..p.pole_count {
+        let th = pole_angle(p, j);
+        let (er, _) = polar_basis(th);
+        let alpha = th + rotor_angle;
+        let (mut ds, mut ds1, mut ds2) = (0.0, 0.0, 0.0);
+        for &(k, a, b) in &p.shapes.stator {
+            let kf = k as f64;
+            let (sn, cs) = (kf * alpha).sin_cos();
+            ds += a * cs + b * sn;
+            ds1 += kf * (b * cs - a * sn);
+            ds2 -= kf * kf * (a * cs + b * sn);
+        }
+        let radial = (e.0 + hub[0]) * er[0] + (e.1 + hub[1]) * er[1] + u_j(j);
+        let gap = p.stator_radius + ds - p.pole_face_radius - p.shapes.rotor(j) - radial;
+        let g1 = ds1 - (e1.0 * er[0] + e1.1 * er[1]);
+        let g2 = ds2 + (e.0 * er[0] + e.1 * er[1]);
+        each(j, [gap, g1, g2]);
+    }
 }
 
 /// Pole-face tangential displacement w_j = v_j + d_f ψ_j.

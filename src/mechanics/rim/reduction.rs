@@ -72,6 +72,9 @@ pub struct RimBasis {
     pub loads: DMatrix<f64>,
     /// w̄ = face_meanᵀz (the mean of the rows of `faces`).
     pub face_mean: DVector<f64>,
+    /// Column j: Tᵀc_j, c_j = e_{u_j} + ê_r,j on the hub: the generalised force of a unit radial
+    /// force on pole j (the Maxwell law's per-pole remainder).
+    pub pulls: DMatrix<f64>,
 }
 
 /// Why the basis could not be built.
@@ -220,6 +223,7 @@ impl RimBasis {
             radial: DMatrix::zeros(0, 0),
             loads: DMatrix::zeros(0, 0),
             face_mean: DVector::zeros(0),
+            pulls: DMatrix::zeros(0, 0),
         };
         basis.pole_rows(p);
         Ok(basis)
@@ -230,6 +234,7 @@ impl RimBasis {
         let (n, k, np) = (self.n, self.dim(), p.pole_count);
         let df = magnetic::face_offset(p);
         let (mut faces, mut radial, mut loads) = (DMatrix::zeros(np, k), DMatrix::zeros(np, k), DMatrix::zeros(k, np));
+        let mut pulls = DMatrix::zeros(k, np);
         let mut f = DVector::zeros(n);
         let mut out = DVector::zeros(k);
         for j in 0..np {
@@ -250,7 +255,12 @@ impl RimBasis {
             out[dof::XI] = 0.0;
             out[dof::ETA] = 0.0;
             radial.row_mut(j).copy_from(&out.transpose());
+            let (er, _) = super::pole::polar_basis(magnetic::pole_angle(p, j));
+            out[dof::XI] = er[0];
+            out[dof::ETA] = er[1];
+            pulls.column_mut(j).copy_from(&out);
         }
+        self.pulls = pulls;
         self.face_mean = faces.row_sum().transpose() / np as f64;
         self.faces = faces;
         self.radial = radial;

@@ -23,12 +23,14 @@
 //! energy ledger's powers are the projected quadratic forms ([`ReducedOps::powers`]).
 //!
 //! # The laws
-//! With the linear radial law (tilting pads on the hub or not) the residual and tangent are
-//! the projected operators ([`ReducedOps`]); the tilting-pad film acts on the hub coordinates,
-//! which are physical coordinates of z, and enters as it does in the full model. With the
-//! Maxwell pole law the residual is Tᵀ R(Tz) of the full residual, evaluated at the
-//! reconstructed physical point, and the tangent TᵀJT: the reduced model keeps the full one's
-//! equations restricted to span T, energy and all.
+//! The residual and tangent are the projected operators ([`ReducedOps`]) plus the state
+//! forces: the tilting-pad film acts on the hub coordinates, which are physical coordinates of
+//! z, and enters as it does in the full model; the Maxwell pole law's remainder is evaluated
+//! pole by pole at the gaps of the pole rows and loads the poles through Tᵀc_j
+//! ([`RimBasis::pulls`]). `with_galerkin_residual` evaluates instead Tᵀ R(Tz) of the full
+//! residual at the reconstructed physical point and the tangent TᵀJT (the reference the
+//! operators are checked against): either way the reduced model keeps the full one's equations
+//! restricted to span T, energy and all.
 
 use super::*;
 use crate::mechanics::rim::reduction::{add_mul, dot, OpsWork, ReducedOps, RimBasis};
@@ -239,10 +241,113 @@ struct Reduced<'a> {
     red: &'a mut Reduction,
 }
 
-/// Whether the projected operators give the residual and tangent: built, no Maxwell law,
-/// not asked for the Galerkin reference.
-fn by_operators(sim: &RimSim, red: &Reduction) -> bool {
-    red.ops.is_some() && !red.galerkin && sim.model.p.maxwell.is_none()
+/// Whether the projected operators give the residual and tangent: built, not asked for the
+/// Galerkin reference.
+fn by_operators(red: &Reduction) -> bool {
+    red.ops.is_some() && !red.galerkin
+}
+
+/// The tilting-pad films' generalised force at the reduced point (hub rows and rotor slot,
+/// physical coordinates of z: [`RimNonlinear::speed_force_of`] without the Maxwell part), its
+/// tangent into `tangent` (a ring-arrow matrix whose hub block is the one used); `None`
+/// without bearings.
+fn film_force(
+    sim: &RimSim,
+    p: &Point,
+    d: &Drive,
+    tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+) -> Result<Option<DVector<f64>>, String> {
+    match sim.active_nonlinear().filter(|nl| !nl.bearings.is_empty()) {
+        None => Ok(None),
+        Some(nl) => nl
+            .speed_force_of(
+                &sim.model.p,
+                &p.q,
+                &p.v,
+                p.theta,
+                d.omega_s + p.v[SLOT],
+                sim.field_of(d),
+                tangent,
+                false,
+            )
+            .map(Some),
+    }
+}
+
+/// The Maxwell remainder of [`RimNonlinear::speed_force`] on the reduced coordinates, pole by
+/// pole through the pole rows: the gaps δ_j from the hub and [`RimBasis::radial`], the
+/// remainder r_j = F_j(δ_j) − e²(k_m δ_j + F_pre) on Tᵀc_j ([`RimBasis::pulls`]) and its torque
+/// −r_j ∂δ_j/∂Θ on the slot. Subtracted from `out` (the residual is R_speed − R) when given;
+/// with `tangent = Some(c_q)` its tangent −c_q ∂R/∂z (the slot's Θ column included) added into
+/// `red.jm`. Nothing without the Maxwell law.
+fn maxwell_force(
+    sim: &RimSim,
+    red: &mut Reduction,
+    z: &[f64],
+    theta: f64,
+    excitation: f64,
+    mut out: Option<&mut [f64]>,
+    tangent: Option<f64>,
+) -> Result<(), String> {
+    let p = &sim.model.p;
+    let Some(mx) = &p.maxwell else {
+        return Ok(());
+    };
+    let e2 = excitation * excitation;
+    let Reduction { basis, pole_u, jm, .. } = red;
+    let k = basis.dim();
+    pole_u.fill(0.0);
+    add_mul(&basis.radial, z, pole_u);
+    let pulls = basis.pulls.as_slice();
+    let u = &*pole_u;
+    let mut err = None;
+    magnetic::gaps_with_slopes_of(
+        p,
+        [z[dof::XI], z[dof::ETA]],
+        |j| u[j],
+        theta,
+        |j, [gap, g1, g2]| {
+            if err.is_some() {
+                return;
+            }
+            let (f, df) = match mx.pole_force(gap, excitation) {
+                Ok(x) => x,
+                Err(_) => {
+                    let alpha = (magnetic::pole_angle(p, j) + theta).rem_euclid(2.0 * std::f64::consts::PI);
+                    err = Some(format!(
+                        "rotor-stator contact: air gap {gap:.4e} m at pole {} (stator angle {alpha:.4} rad)",
+                        j + 1
+                    ));
+                    return;
+                }
+            };
+            let rj = f - e2 * (p.mag_k_radial * gap + p.mag_preload);
+            let sj = df - e2 * p.mag_k_radial;
+            let c = &pulls[j * k..(j + 1) * k];
+            if let Some(o) = out.as_deref_mut() {
+                for (oi, ci) in o.iter_mut().zip(c) {
+                    *oi -= rj * ci;
+                }
+                o[SLOT] += rj * g1;
+            }
+            if let Some(cq) = tangent {
+                // ∂δ_j/∂z = −Tᵀc_j: c_q s_j (Tᵀc_j)(Tᵀc_j)ᵀ, the slot row and Θ column −c_q s_j δ′_j Tᵀc_j
+                let js = jm.as_mut_slice();
+                for (col, &cc) in c.iter().enumerate() {
+                    let f = cq * sj * cc;
+                    for (x, &cr) in js[col * k..(col + 1) * k].iter_mut().zip(c) {
+                        *x += f * cr;
+                    }
+                }
+                for (i, &ci) in c.iter().enumerate() {
+                    jm[(SLOT, i)] += -cq * sj * g1 * ci;
+                    jm[(i, SLOT)] += -cq * sj * g1 * ci;
+                }
+                jm[(SLOT, SLOT)] += cq * (sj * g1 * g1 + rj * g2);
+            }
+        },
+    );
+    err.map_or(Ok(()), Err)
 }
 
 /// The powers of the ledger and the pull state (s, V₁) at the reduced state `s`.
@@ -318,17 +423,18 @@ impl Reduced<'_> {
             &mut red.jm,
             &mut red.work,
         );
-        if sim.active_nonlinear().is_some() {
+        if sim.active_nonlinear().is_some_and(|nl| !nl.bearings.is_empty()) {
             // the film's tangent lives on the hub rows and columns (ξ, η, ψ), shared with z
             let ra = red.hub_tangent.get_or_insert_with(|| RingArrow::zeros(3));
             ra.hh.fill(0.0);
-            sim.state_force(&p.q, &p.v, p.theta, &d, Some((ra, c.q, c.v, true)))?;
+            film_force(sim, p, &d, Some((ra, c.q, c.v, true)))?;
             for i in 0..3 {
                 for j in 0..3 {
                     red.jm[(i, j)] += ra.hh[(i, j)];
                 }
             }
         }
+        maxwell_force(sim, red, p.q.as_slice(), p.theta, sim.field_of(&d), None, Some(c.q))?;
         Ok(cp.map(|cp| {
             red.expand_point(p);
             sim.border(&red.point, c, &cp)
@@ -436,7 +542,7 @@ impl Dynamics for Reduced<'_> {
     fn residual_into(&mut self, p: &Point, out: &mut DVector<f64>) -> Result<(), String> {
         let k = self.red.basis.dim();
         let sim = &*self.sim;
-        if by_operators(sim, self.red) {
+        if by_operators(self.red) {
             let red = &mut *self.red;
             let (d, c) = sim.drive_from(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
             let ops = red.ops.as_deref().expect("operators");
@@ -450,11 +556,20 @@ impl Dynamics for Reduced<'_> {
                 out.as_mut_slice(),
                 &mut red.work,
             );
-            if let Some(f) = sim.state_force(&p.q, &p.v, p.theta, &d, None)? {
+            if let Some(f) = film_force(sim, p, &d, None)? {
                 for i in 0..k {
                     out[i] -= f[i];
                 }
             }
+            maxwell_force(
+                sim,
+                red,
+                p.q.as_slice(),
+                p.theta,
+                sim.field_of(&d),
+                Some(&mut out.as_mut_slice()[..k]),
+                None,
+            )?;
             if let Some(c) = c {
                 RimSim::electrical_rows(out, k, &p.yd, &c);
             }
@@ -473,7 +588,7 @@ impl Dynamics for Reduced<'_> {
     /// J_red = Tᵀ J T (and the projected electrical border), factorised in place.
     fn factorise(&mut self, p: &Point, c: &Coefficients) -> Result<(), String> {
         self.red.dim = 0;
-        let border = if by_operators(self.sim, self.red) {
+        let border = if by_operators(self.red) {
             self.tangent_by_operators(p, c)?
         } else {
             self.tangent_by_projection(p, c)?
@@ -690,8 +805,15 @@ mod tests {
     /// with the salient-pole drive (prototype), Paper B's torque law (paper_b) and the
     /// tilting-pad film on the hub (prototype_tilting_pad).
     fn tangents_agree(preset: &str) {
+        tangents_agree_with(preset, &[]);
+    }
+
+    fn tangents_agree_with(preset: &str, extra: &[(&str, f64)]) {
         let m = crate::machine::Machine::load(preset, None).unwrap();
         let mut v = m.resolved_values();
+        for (k, x) in extra {
+            v.set(k, *x);
+        }
         for (k, x) in [
             ("rim.reduction", 1.0),
             ("unbalance.mass", 300.0),
@@ -765,6 +887,12 @@ mod tests {
     #[test]
     fn operators_tangent_is_the_projected_tangent_paper_b() {
         tangents_agree("paper_b");
+    }
+
+    /// The Maxwell pole law through the pole rows.
+    #[test]
+    fn operators_tangent_is_the_projected_tangent_maxwell() {
+        tangents_agree_with("prototype", &[("magnetic.model", 1.0)]);
     }
 
     #[test]
