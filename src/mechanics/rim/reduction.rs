@@ -379,13 +379,6 @@ pub fn add_mul(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// y = A x ([`add_mul`] from zero).
-#[inline]
-pub fn mul_to(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
-    y.fill(0.0);
-    add_mul(a, x, y);
-}
-
 /// aᵀb over the shorter length, in four interleaved partial sums (so that the compiler can
 /// keep them in vector registers; their order is fixed, so the result is too).
 #[inline]
