@@ -302,9 +302,12 @@ impl RimSim {
     /// The outputs at the current state (the active bearing law's forces, the electrical
     /// model's quantities).
     pub fn outputs_now(&self) -> Outputs {
-        // the reduced rim: the physical state reconstructed at the communication point
-        let st = self.physical_state();
-        self.outputs_at_state(&st.x.q, &st.x.v, &st.y, st.theta, st.t)
+        let st = &self.int.state;
+        match self.physical_qv() {
+            // the reduced rim: the physical (q, q̇) reconstructed at the communication point
+            Some((q, v)) => self.outputs_at_state(&q, &v, &st.y, st.theta, st.t),
+            None => self.outputs_at_state(&st.x.q, &st.x.v, &st.y, st.theta, st.t),
+        }
     }
 
     /// The outputs at the hub-frame state (q, q̇) and hub angle Θ, at the current inputs (the

@@ -705,6 +705,17 @@ impl RimSim {
         }
     }
 
+    /// The physical displacements and rates (T z, T ż) of a reduced rim's state (`None`: the
+    /// state is physical).
+    pub(super) fn physical_qv(&self) -> Option<(DVector<f64>, DVector<f64>)> {
+        let r = self.reduction.as_ref().filter(|r| r.active)?;
+        let (b, z) = (&r.basis, &self.int.state.x);
+        let (mut q, mut v) = (DVector::zeros(b.n), DVector::zeros(b.n));
+        b.expand(z.q.as_slice(), q.as_mut_slice());
+        b.expand(z.v.as_slice(), v.as_mut_slice());
+        Some((q, v))
+    }
+
     /// A physical state becomes the integrated one (the reduced rim leaves its coordinates
     /// until the next consistent start or step projects it).
     pub(super) fn set_physical_state(&mut self, s: State) {
