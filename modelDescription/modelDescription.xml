@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{05513faf-b9ab-6cdb-1079-1fc4d6914246}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydroGenerator" guid="{c3d874ac-c87f-fa45-25bd-7e284a55d233}" description="Hydropower generator rotor and guide bearings: shaft orbit, bearing loads, magnetic pull and air gap (co-simulation)." author="HydroGenerator developers" version="0.1.0" generationTool="hydrogenerator 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HydroGenerator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -851,7 +851,7 @@
       <Integer min="1" max="200" start="1"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="rim.reduction" valueReference="28" description="Flexible rim: 0 = none (every ring DOF), 1 = modal (the ring on rim.modes fixed-interface modes with static correction, the hub translations, rotor lead and electrical states physical, every pole law evaluated on the reconstructed displacements and projected back; docs/models.md#rim-reduction)." causality="parameter" variability="fixed">
+    <ScalarVariable name="rim.reduction" valueReference="28" description="Flexible rim: 0 = none (every ring DOF), 1 = modal (the ring on rim.modes fixed-interface modes with static correction, the hub translations, rotor lead and electrical states physical; the state holds the reduced coordinates, every pole law is evaluated on the pole displacements reconstructed from them and projected back; docs/models.md#rim-reduction)." causality="parameter" variability="fixed">
       <Enumeration declaredType="RimReduction" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 181 -->

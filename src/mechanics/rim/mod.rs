@@ -281,7 +281,7 @@ pub mod spec {
         "rim.reduction",
         &REDUCTIONS,
         0,
-        "Flexible rim: 0 = none (every ring DOF), 1 = modal (the ring on rim.modes fixed-interface modes with static correction, the hub translations, rotor lead and electrical states physical, every pole law evaluated on the reconstructed displacements and projected back; docs/models.md#rim-reduction).",
+        "Flexible rim: 0 = none (every ring DOF), 1 = modal (the ring on rim.modes fixed-interface modes with static correction, the hub translations, rotor lead and electrical states physical; the state holds the reduced coordinates, every pole law is evaluated on the pole displacements reconstructed from them and projected back; docs/models.md#rim-reduction).",
     );
     pub const MODES: ParamSpec = ParamSpec::integer(
         "rim.modes",
