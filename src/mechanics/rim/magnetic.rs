@@ -178,45 +178,105 @@ fn gap_iter_in<'a, P: AsRef<[PoleDirection]> + 'a>(
     // eccentricity on the rotating axes: R(−Θ)(x_s, y_s)
     let e = (c * xs + s * ys, -s * xs + c * ys);
     (0..p.pole_count).map(move |j| {
-        let PoleDirection { angle: th, er } = poles.as_ref()[j];
-        let alpha = (th + rotor_angle).rem_euclid(2.0 * std::f64::consts::PI);
-        let radial = (e.0 + u[dof::XI]) * er[0] + (e.1 + u[dof::ETA]) * er[1] + u[dof::u(p.pole_node(j))];
-        (
-            p.stator_bore(alpha) - p.pole_face_radius - p.shapes.rotor(j) - radial,
-            alpha,
+        let pole = poles.as_ref()[j];
+        gap_of(
+            p,
+            pole,
+            j,
+            e,
+            [u[dof::XI], u[dof::ETA]],
+            u[dof::u(p.pole_node(j))],
+            rotor_angle,
         )
     })
+}
+
+/// The gap of pole j and its stator-frame angle from the eccentricity `e` on the rotating
+/// axes, the hub displacement and the radial displacement of the pole's node.
+#[inline]
+fn gap_of(
+    p: &RimParams,
+    pole: PoleDirection,
+    j: usize,
+    e: (f64, f64),
+    hub: [f64; 2],
+    u_j: f64,
+    rotor_angle: f64,
+) -> (f64, f64) {
+    let PoleDirection { angle: th, er } = pole;
+    let alpha = (th + rotor_angle).rem_euclid(2.0 * std::f64::consts::PI);
+    let radial = (e.0 + hub[0]) * er[0] + (e.1 + hub[1]) * er[1] + u_j;
+    (
+        p.stator_bore(alpha) - p.pole_face_radius - p.shapes.rotor(j) - radial,
+        alpha,
+    )
+}
+
+/// [`first_closed_gap`] from the hub displacement and the radial displacement `u_j(j)` of
+/// every pole's node (the reduced rim's pole rows: no full displacement vector needed).
+pub fn first_closed_gap_of(
+    p: &RimParams,
+    poles: &[PoleDirection],
+    hub: [f64; 2],
+    u_j: impl Fn(usize) -> f64,
+    rotor_angle: f64,
+) -> Option<(f64, f64)> {
+    let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
+    let [xs, ys] = p.eccentricity;
+    let e = (c * xs + s * ys, -s * xs + c * ys);
+    (0..p.pole_count)
+        .map(|j| gap_of(p, poles[j], j, e, hub, u_j(j), rotor_angle))
+        .find(|(g, _)| *g <= 0.0)
 }
 
 /// Air gap of every pole at rotor angle Θ with its first and second derivatives in Θ at fixed
 /// u: (δ_j, ∂δ_j/∂Θ, ∂²δ_j/∂Θ²). Only the stator shape Δs(θ_j + Θ) and the static eccentricity
 /// seen on the rotating axes, R(−Θ)e_s, depend on Θ; δ_j is the gap of [`gaps`].
 pub fn gaps_with_slopes(p: &RimParams, u: &[f64], rotor_angle: f64) -> Vec<[f64; 3]> {
+    let mut out = Vec::with_capacity(p.pole_count);
+    gaps_with_slopes_of(
+        p,
+        [u[dof::XI], u[dof::ETA]],
+        |j| u[dof::u(p.pole_node(j))],
+        rotor_angle,
+        |_, g| out.push(g),
+    );
+    out
+}
+
+/// [`gaps_with_slopes`] from the hub displacement and the radial displacement `u_j(j)` of every
+/// pole's node (the reduced rim's pole rows), each pole's (δ_j, ∂δ_j/∂Θ, ∂²δ_j/∂Θ²) given to
+/// `each(j, ·)` in pole order (no allocation).
+pub fn gaps_with_slopes_of(
+    p: &RimParams,
+    hub: [f64; 2],
+    u_j: impl Fn(usize) -> f64,
+    rotor_angle: f64,
+    mut each: impl FnMut(usize, [f64; 3]),
+) {
     let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
     let [xs, ys] = p.eccentricity;
     // R(−Θ)e_s and its derivatives: d/dΘ (a, b) = (b, −a), d²/dΘ² = −(a, b)
     let e = (c * xs + s * ys, -s * xs + c * ys);
     let e1 = (e.1, -e.0);
-    (0..p.pole_count)
-        .map(|j| {
-            let th = pole_angle(p, j);
-            let (er, _) = polar_basis(th);
-            let alpha = th + rotor_angle;
-            let (mut ds, mut ds1, mut ds2) = (0.0, 0.0, 0.0);
-            for &(k, a, b) in &p.shapes.stator {
-                let kf = k as f64;
-                let (sn, cs) = (kf * alpha).sin_cos();
-                ds += a * cs + b * sn;
-                ds1 += kf * (b * cs - a * sn);
-                ds2 -= kf * kf * (a * cs + b * sn);
-            }
-            let radial = (e.0 + u[dof::XI]) * er[0] + (e.1 + u[dof::ETA]) * er[1] + u[dof::u(p.pole_node(j))];
-            let gap = p.stator_radius + ds - p.pole_face_radius - p.shapes.rotor(j) - radial;
-            let g1 = ds1 - (e1.0 * er[0] + e1.1 * er[1]);
-            let g2 = ds2 + (e.0 * er[0] + e.1 * er[1]);
-            [gap, g1, g2]
-        })
-        .collect()
+    for j in 0..p.pole_count {
+        let th = pole_angle(p, j);
+        let (er, _) = polar_basis(th);
+        let alpha = th + rotor_angle;
+        let (mut ds, mut ds1, mut ds2) = (0.0, 0.0, 0.0);
+        for &(k, a, b) in &p.shapes.stator {
+            let kf = k as f64;
+            let (sn, cs) = (kf * alpha).sin_cos();
+            ds += a * cs + b * sn;
+            ds1 += kf * (b * cs - a * sn);
+            ds2 -= kf * kf * (a * cs + b * sn);
+        }
+        let radial = (e.0 + hub[0]) * er[0] + (e.1 + hub[1]) * er[1] + u_j(j);
+        let gap = p.stator_radius + ds - p.pole_face_radius - p.shapes.rotor(j) - radial;
+        let g1 = ds1 - (e1.0 * er[0] + e1.1 * er[1]);
+        let g2 = ds2 + (e.0 * er[0] + e.1 * er[1]);
+        each(j, [gap, g1, g2]);
+    }
 }
 
 /// Pole-face tangential displacement w_j = v_j + d_f ψ_j.
