@@ -6,7 +6,9 @@
 //! `  target/release/examples/step_cost prototype 0.001 200`
 //!
 //! The total Ir of the run divided by `steps` is the cost of one communication step (the
-//! stepper, the machine's residual and tangent, its outputs not included). A fourth argument,
+//! stepper, the machine's residual and tangent, its outputs not included). It also prints the
+//! wall time of the build and of `initialize` and the stepper's sub-steps, Newton iterations
+//! and factorisations per step. A fourth argument,
 //! the FMU's `resources` folder, reads the shipped tilting-pad maps instead of computing them;
 //! arguments `name=value` set parameters (e.g. `rim.reduction=1`).
 
@@ -38,17 +40,32 @@ fn main() {
         dir: maps.as_deref(),
         log: &mut |_: &str| {},
     };
+    let t_init = std::time::Instant::now();
     let mut s = sim::build_in(&machine, &values, &mut ctx).expect("build");
+    let t_built = t_init.elapsed().as_secs_f64();
     let inputs = Inputs::default();
     s.initialize(0.0, &inputs).expect("initialize");
+    let t_ready = t_init.elapsed().as_secs_f64();
     for _ in 0..5 {
         s.step(h, &inputs).expect("step");
     }
+    let before = s.stepper_stats();
     let t0 = std::time::Instant::now();
     measured_steps(s.as_mut(), h, steps, &inputs);
     let dt = t0.elapsed().as_secs_f64();
     println!(
-        "{name}: {steps} steps of {h} s in {dt:.4} s ({:.2} µs per step)",
-        dt / steps as f64 * 1e6
+        "{name}: {steps} steps of {h} s in {dt:.4} s ({:.2} µs per step); build {:.2} ms, initialize {:.2} ms",
+        dt / steps as f64 * 1e6,
+        t_built * 1e3,
+        (t_ready - t_built) * 1e3
     );
+    if let (Some(a), Some(b)) = (before, s.stepper_stats()) {
+        let n = steps as f64;
+        println!(
+            "per step: {:.2} sub-steps, {:.2} Newton iterations, {:.3} factorisations",
+            (b.substeps - a.substeps) as f64 / n,
+            (b.iterations - a.iterations) as f64 / n,
+            (b.factorisations - a.factorisations) as f64 / n
+        );
+    }
 }

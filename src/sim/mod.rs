@@ -276,6 +276,11 @@ pub trait MachineSim: Send {
     fn start_field(&self) -> f64 {
         0.0
     }
+    /// The stepper's work counters (sub-steps, Newton iterations, factorisations since the
+    /// start), for benchmarks and profiles; `None` for a simulation without them.
+    fn stepper_stats(&self) -> Option<crate::solver::stepper::Stats> {
+        None
+    }
 }
 
 /// [`MachineSim::laws_fingerprint`] of a list of bearing laws.

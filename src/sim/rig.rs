@@ -365,6 +365,10 @@ impl MachineSim for RigSim {
         super::bearings_fingerprint(self.forces.bearings.iter().map(|b| &*b.law))
     }
 
+    fn stepper_stats(&self) -> Option<crate::solver::stepper::Stats> {
+        Some(self.int.stepper.stats())
+    }
+
     fn equations(&mut self) -> &mut dyn super::equations::Equations {
         self
     }

@@ -822,6 +822,10 @@ impl MachineSim for RigidSim {
         Box::new(self.clone())
     }
 
+    fn stepper_stats(&self) -> Option<crate::solver::stepper::Stats> {
+        Some(self.int.stepper.stats())
+    }
+
     fn equations(&mut self) -> &mut dyn super::equations::Equations {
         self
     }

@@ -975,6 +975,10 @@ impl MachineSim for RimSim {
         super::bearings_fingerprint(self.nonlinear.iter().flat_map(|n| n.bearings.iter().map(|b| &**b)))
     }
 
+    fn stepper_stats(&self) -> Option<crate::solver::stepper::Stats> {
+        Some(RimSim::stepper_stats(self))
+    }
+
     fn equations(&mut self) -> &mut dyn super::equations::Equations {
         self
     }
