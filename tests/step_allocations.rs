@@ -1,10 +1,9 @@
 //! Heap allocations per communication step of each machine, counted by a global allocator
 //! that counts the allocations of the calling thread. The rigid machines (on linear bearings
 //! with the salient-pole model's states, and on tilting pads), the Paper A rig and the
-//! flexible rim with the linear laws (the default machine with the salient-pole model, and
-//! `paper_b`) run on fixed-size kernels, work buffers and the stepper's buffers: a step
-//! allocates nothing. The flexible rim on tilting pads (its film's state force) still builds
-//! vectors: its count is printed, and bounded so that it cannot grow with the number of steps.
+//! flexible rim (the default machine with the salient-pole model, `paper_b`, and on tilting
+//! pads, whose film's state force goes into a work vector) run on fixed-size kernels, work
+//! buffers and the stepper's buffers: a step allocates nothing.
 
 use hydrogenerator::machine::Machine;
 use hydrogenerator::sim::{self, Inputs, MachineSim};
@@ -84,6 +83,7 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
         ),
         ("prototype", &[][..]),
         ("paper_b", &[][..]),
+        ("prototype_tilting_pad", &[][..]),
     ] {
         for h in [1e-3, 1e-2] {
             let n = per_step(name, set, h, 20);
@@ -91,13 +91,4 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
             assert_eq!(n, 0.0, "{name} {set:?}: {n} heap allocations per {h} s step");
         }
     }
-}
-
-#[test]
-fn the_allocations_per_step_of_the_flexible_rim_on_tilting_pads_do_not_grow_with_the_run() {
-    let name = "prototype_tilting_pad";
-    let a = per_step(name, &[], 1e-3, 10);
-    let b = per_step(name, &[], 1e-3, 40);
-    eprintln!("{name}: {a} / {b} allocations per 1 ms step (10 / 40 steps)");
-    assert!(b <= a + 1.0, "{name}: {a} then {b} allocations per step");
 }

@@ -242,43 +242,17 @@ impl Pchip {
         *self.x.last().expect("non-empty")
     }
 
-    #[inline]
-    fn segment(&self, e: f64) -> usize {
-        let n = self.x.len();
-        if e >= self.x[n - 2] {
-            return n - 2;
-        }
-        // binary search for x[i] <= e < x[i+1]
-        match self
-            .x
-            .binary_search_by(|v| v.partial_cmp(&e).unwrap_or(std::cmp::Ordering::Less))
-        {
-            Ok(i) => i.min(n - 2),
-            Err(i) => i.saturating_sub(1).min(n - 2),
-        }
+    /// The nodes, slopes and running integrals (for [`super::table_bank::TableBank`]).
+    pub(crate) fn parts(&self) -> (&[f64], &[f64], &[f64], &[f64]) {
+        (&self.x, &self.y, &self.m, &self.cum)
     }
 
     /// Value, derivative and ∫₀^ε at ε.
     #[inline]
     pub fn eval_full(&self, e: f64) -> (f64, f64, f64) {
-        let i = self.segment(e);
-        let h = self.x[i + 1] - self.x[i];
-        let t = (e - self.x[i]) / h;
-        let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.m[i] * h, self.m[i + 1] * h);
-        let (t2, t3) = (t * t, t * t * t);
-        let v =
-            (2.0 * t3 - 3.0 * t2 + 1.0) * y0 + (t3 - 2.0 * t2 + t) * m0 + (-2.0 * t3 + 3.0 * t2) * y1 + (t3 - t2) * m1;
-        let dv = ((6.0 * t2 - 6.0 * t) * y0
-            + (3.0 * t2 - 4.0 * t + 1.0) * m0
-            + (-6.0 * t2 + 6.0 * t) * y1
-            + (3.0 * t2 - 2.0 * t) * m1)
-            / h;
-        let t4 = t2 * t2;
-        let iv = h
-            * ((0.5 * t4 - t3 + t) * y0
-                + (0.25 * t4 - 2.0 * t3 / 3.0 + 0.5 * t2) * m0
-                + (-0.5 * t4 + t3) * y1
-                + (0.25 * t4 - t3 / 3.0) * m1);
+        let b = HermiteBasis::at(&self.x, e);
+        let i = b.i;
+        let [v, dv, iv] = b.combine(self.y[i], self.y[i + 1], self.m[i], self.m[i + 1]);
         (v, dv, self.cum[i] + iv)
     }
 
@@ -292,6 +266,74 @@ impl Pchip {
     pub fn secant(&self, e: f64) -> (f64, f64) {
         let (v, _, s) = self.eval_full(e);
         secant::from_integral(e, s, v, self.y[0], self.m[0])
+    }
+}
+
+/// The cubic Hermite basis of one ε on a node grid x (the segment x_i ≤ ε < x_{i+1}, the last
+/// one continued beyond the end), shared by every table on that grid: with t = (ε − x_i)/h,
+/// h = x_{i+1} − x_i, the value is Σ b_k (y_i, h m_i, y_{i+1}, h m_{i+1})_k, its derivative
+/// Σ d_k (…)_k / h and its integral from x_i h Σ s_k (…)_k (Fritsch & Carlson 1980).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HermiteBasis {
+    pub i: usize,
+    h: f64,
+    b: [f64; 4],
+    d: [f64; 4],
+    s: [f64; 4],
+}
+
+impl HermiteBasis {
+    /// The basis at ε = `e` on the nodes `x` (at least two, increasing).
+    #[inline]
+    pub fn at(x: &[f64], e: f64) -> Self {
+        let n = x.len();
+        let i = if e >= x[n - 2] {
+            n - 2
+        } else {
+            // binary search for x[i] <= e < x[i+1]
+            match x.binary_search_by(|v| v.partial_cmp(&e).unwrap_or(std::cmp::Ordering::Less)) {
+                Ok(i) => i.min(n - 2),
+                Err(i) => i.saturating_sub(1).min(n - 2),
+            }
+        };
+        let h = x[i + 1] - x[i];
+        let t = (e - x[i]) / h;
+        let (t2, t3) = (t * t, t * t * t);
+        let t4 = t2 * t2;
+        HermiteBasis {
+            i,
+            h,
+            b: [
+                2.0 * t3 - 3.0 * t2 + 1.0,
+                t3 - 2.0 * t2 + t,
+                -2.0 * t3 + 3.0 * t2,
+                t3 - t2,
+            ],
+            d: [
+                6.0 * t2 - 6.0 * t,
+                3.0 * t2 - 4.0 * t + 1.0,
+                -6.0 * t2 + 6.0 * t,
+                3.0 * t2 - 2.0 * t,
+            ],
+            s: [
+                0.5 * t4 - t3 + t,
+                0.25 * t4 - 2.0 * t3 / 3.0 + 0.5 * t2,
+                -0.5 * t4 + t3,
+                0.25 * t4 - t3 / 3.0,
+            ],
+        }
+    }
+
+    /// Value, derivative and integral over [x_i, ε] of the cubic through (y0, m0) at x_i and
+    /// (y1, m1) at x_{i+1} (m the slopes).
+    #[inline]
+    pub fn combine(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> [f64; 3] {
+        let (b, d, s, h) = (&self.b, &self.d, &self.s, self.h);
+        let (m0, m1) = (m0 * h, m1 * h);
+        let v = b[0] * y0 + b[1] * m0 + b[2] * y1 + b[3] * m1;
+        let dv = (d[0] * y0 + d[1] * m0 + d[2] * y1 + d[3] * m1) / h;
+        let iv = h * (s[0] * y0 + s[1] * m0 + s[2] * y1 + s[3] * m1);
+        [v, dv, iv]
     }
 }
 

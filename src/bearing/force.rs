@@ -19,6 +19,7 @@
 use super::coefficients::{Coefficient, LocalModel, Variant};
 use super::map::CurveSet;
 use super::pad_forces::PadForceTable;
+use super::table_bank::TableBank;
 use super::BearingError;
 use nalgebra::{Matrix2, Vector2};
 
@@ -45,6 +46,12 @@ pub trait JournalForce: Send + Sync {
     /// Force on the journal at displacement `e` and velocity `v` relative to the housing,
     /// speed ω [rad/s].
     fn evaluate(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState;
+    /// The force on the journal and ε alone (a residual needs no tangent): the `force` and
+    /// `eps` of [`JournalForce::evaluate`], to the last bit.
+    fn evaluate_force(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
+        let s = self.evaluate(e, v, omega);
+        (s.force, s.eps)
+    }
     /// Largest eccentricity ratio with coefficient data.
     fn eps_max(&self) -> f64;
 
@@ -66,6 +73,8 @@ pub trait JournalForce: Send + Sync {
 /// The tilting-pad bearing force law of Paper A.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TiltingPadForce {
+    /// The k^max/k^min(ε) curves, fixed at construction ([`TiltingPadForce::new`] evaluates
+    /// tables on one grid through their [`TableBank`]).
     pub curves: CurveSet,
     pub pads: usize,
     pub first_pivot: f64,
@@ -75,6 +84,57 @@ pub struct TiltingPadForce {
     pub secant_damping: bool,
     /// The pad solver's static pad forces (`None`: the curves came without pad data).
     pub pad_table: Option<std::sync::Arc<PadForceTable>>,
+    /// The curves evaluated together when they are tables on one grid ([`TableBank`]).
+    bank: Option<TableBank>,
+    /// cos/sin of θ₀ and of Nθ₀ for the pads and first pivot it was computed for.
+    phase: PivotPhase,
+}
+
+/// The pivots' phases of [`TiltingPadForce::local`]: with u = (cos α, sin α) = e/|e|, the
+/// phase of the N-pad dependence ψ = N(α − θ₀) is e^{iψ} = (cos α + i sin α)^N e^{−iNθ₀}, no
+/// trigonometric function of α needed (the same angle as N(atan2(y, x) − θ₀), to round-off).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct PivotPhase {
+    pads: usize,
+    first_pivot: f64,
+    /// cos θ₀, sin θ₀ (the centred journal's load angle), cos Nθ₀, sin Nθ₀.
+    c0: f64,
+    s0: f64,
+    cn: f64,
+    sn: f64,
+}
+
+impl PivotPhase {
+    fn new(pads: usize, first_pivot: f64) -> Self {
+        let (s0, c0) = first_pivot.sin_cos();
+        let (sn, cn) = (pads as f64 * first_pivot).sin_cos();
+        PivotPhase {
+            pads,
+            first_pivot,
+            c0,
+            s0,
+            cn,
+            sn,
+        }
+    }
+
+    /// (cos ψ, sin ψ) at the load angle of direction (cos α, sin α) = (ca, sa).
+    #[inline]
+    fn at(&self, ca: f64, sa: f64) -> (f64, f64) {
+        let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+        // z^N by squaring: at most 64 passes (the bits of N)
+        let (mut z, mut n, mut acc) = ((ca, sa), self.pads, (1.0, 0.0));
+        while n > 0 {
+            if n & 1 == 1 {
+                acc = mul(acc, z);
+            }
+            n >>= 1;
+            if n > 0 {
+                z = mul(z, z);
+            }
+        }
+        mul(acc, (self.cn, -self.sn))
+    }
 }
 
 impl TiltingPadForce {
@@ -94,54 +154,138 @@ impl TiltingPadForce {
             ));
         }
         Ok(TiltingPadForce {
-            curves,
             pads,
             first_pivot,
             clearance,
             variant,
             secant_damping: false,
             pad_table: None,
+            bank: TableBank::of(&curves.curves),
+            curves,
+            phase: PivotPhase::new(pads, first_pivot),
         })
     }
 
-    /// Local matrices (stiffness used for the force, damping) and their ε- and
-    /// α-derivatives.
+    /// The pivots' phases for the current pads and first pivot (the fields are public: a
+    /// change after construction is followed, at the price of two trigonometric calls).
+    #[inline]
+    fn phase(&self) -> PivotPhase {
+        if self.phase.pads == self.pads && self.phase.first_pivot == self.first_pivot {
+            self.phase
+        } else {
+            PivotPhase::new(self.pads, self.first_pivot)
+        }
+    }
+
+    /// Local matrices (stiffness used for the force, damping) at ε and the N-pad phase
+    /// (cos ψ, sin ψ), and with `tangent` their ε- and α-derivatives (else left zero).
     #[inline]
     #[allow(clippy::type_complexity)]
-    fn local(&self, eps: f64, alpha: f64, kscale: f64) -> ([Matrix2<f64>; 3], [Matrix2<f64>; 3]) {
+    fn local(
+        &self,
+        eps: f64,
+        (cp, sp): (f64, f64),
+        kscale: f64,
+        tangent: bool,
+    ) -> ([Matrix2<f64>; 3], [Matrix2<f64>; 3]) {
         let model = LocalModel {
             pads: self.pads,
             first_pivot: self.first_pivot,
             variant: self.variant,
         };
-        let psi = self.pads as f64 * (alpha - self.first_pivot);
-        let (sp, cp) = psi.sin_cos();
         let mut k = [Matrix2::zeros(); 3];
         let mut c = [Matrix2::zeros(); 3];
+        let bank = self.bank.as_ref().map(|b| (b, b.eval(eps)));
         for coef in Coefficient::ALL {
             let ci = coef as usize;
             let stiff = coef.is_stiffness();
             let secant = stiff || self.secant_damping;
-            let (cmax, cmin) = (&self.curves.curves[2 * ci], &self.curves.curves[2 * ci + 1]);
-            let ((kp, dkp), (km, dkm)) = if secant {
-                (cmax.secant(eps), cmin.secant(eps))
-            } else {
-                (cmax.eval(eps), cmin.eval(eps))
+            let ((kp, dkp), (km, dkm)) = match &bank {
+                Some((b, at)) if secant => (b.secant(at, 2 * ci, eps), b.secant(at, 2 * ci + 1, eps)),
+                Some((b, at)) => (b.plain(at, 2 * ci), b.plain(at, 2 * ci + 1)),
+                None => {
+                    let (cmax, cmin) = (&self.curves.curves[2 * ci], &self.curves.curves[2 * ci + 1]);
+                    if secant {
+                        (cmax.secant(eps), cmin.secant(eps))
+                    } else {
+                        (cmax.eval(eps), cmin.eval(eps))
+                    }
+                }
             };
             let (v, dv, da) = model.eval(coef, kp, km, dkp, dkm, cp, sp);
             let (i, j) = coef.index();
             let (target, s) = if stiff { (&mut k, kscale) } else { (&mut c, 1.0) };
             target[0][(i, j)] = v * s;
-            target[1][(i, j)] = dv * s;
-            target[2][(i, j)] = da * s;
+            if tangent {
+                target[1][(i, j)] = dv * s;
+                target[2][(i, j)] = da * s;
+            }
         }
         (k, c)
     }
+
+    /// [`JournalForce::evaluate`] with `tangent`; without it the force, ε and the
+    /// fixed-frame matrices alone (`dfde`, `dfdv` zero, α not computed: NaN).
+    #[inline]
+    fn state(&self, e: [f64; 2], v: [f64; 2], omega: f64, tangent: bool) -> BearingState {
+        let ev = Vector2::new(e[0], e[1]);
+        let vv = Vector2::new(v[0], v[1]);
+        let r = ev.norm();
+        let cb = self.clearance;
+        let eps = r / cb;
+        let centred = r <= 1e-12 * cb;
+        let ph = self.phase();
+        // the load angle's direction u = e/|e| (α = θ₀ at the centre) and the N-pad phase
+        let (ca, sa) = if centred { (ph.c0, ph.s0) } else { (e[0] / r, e[1] / r) };
+        let psi = if centred { (1.0, 0.0) } else { ph.at(ca, sa) };
+        let alpha = match (tangent, centred) {
+            (false, _) => f64::NAN,
+            (true, true) => self.first_pivot,
+            (true, false) => e[1].atan2(e[0]),
+        };
+        let kscale = omega / self.curves.omega_ref;
+        let (k, c) = self.local(eps, psi, kscale, tangent);
+        let (t, dt) = rot(sa, ca);
+        let w = t * vv;
+        // local force f = −(K[:,0] r + C w)
+        let kcol = Vector2::new(k[0][(0, 0)], k[0][(1, 0)]);
+        let f_loc = -(kcol * r + c[0] * w);
+        let force = t.transpose() * f_loc;
+        let k_fixed = t.transpose() * k[0] * t;
+        let c_fixed = t.transpose() * c[0] * t;
+        let (dfde, dfdv) = if !tangent {
+            (Matrix2::zeros(), Matrix2::zeros())
+        } else if centred {
+            // Limit at e = 0 along α = θ₀: only the r-derivative of the stiffness term and
+            // the damping's ε-derivative contribute; the force is −K_T(0) e − C_T v to first order.
+            (-k_fixed, -c_fixed)
+        } else {
+            let u = Vector2::new(ca, sa);
+            let n = Vector2::new(-sa, ca);
+            let dkcol_de = Vector2::new(k[1][(0, 0)], k[1][(1, 0)]);
+            let dkcol_da = Vector2::new(k[2][(0, 0)], k[2][(1, 0)]);
+            let df_loc_dr = -(kcol + dkcol_de * (r / cb) + c[1] * w / cb);
+            let df_loc_da = -(dkcol_da * r + c[2] * w + c[0] * (dt * vv));
+            let df_dr = t.transpose() * df_loc_dr;
+            let df_da = dt.transpose() * f_loc + t.transpose() * df_loc_da;
+            (df_dr * u.transpose() + df_da * n.transpose() / r, -c_fixed)
+        };
+        BearingState {
+            force: [force[0], force[1]],
+            dfde,
+            dfdv,
+            eps,
+            alpha,
+            k_fixed,
+            c_fixed,
+            out_of_range: eps > self.curves.eps_max,
+        }
+    }
 }
 
+/// T(α) of [PaperA, eq. 11] and dT/dα from s = sin α, c = cos α.
 #[inline]
-fn rot(alpha: f64) -> (Matrix2<f64>, Matrix2<f64>) {
-    let (s, c) = alpha.sin_cos();
+fn rot(s: f64, c: f64) -> (Matrix2<f64>, Matrix2<f64>) {
     (Matrix2::new(c, s, -s, c), Matrix2::new(-s, c, -c, -s))
 }
 
@@ -173,49 +317,12 @@ impl JournalForce for TiltingPadForce {
     }
 
     fn evaluate(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
-        let ev = Vector2::new(e[0], e[1]);
-        let vv = Vector2::new(v[0], v[1]);
-        let r = ev.norm();
-        let cb = self.clearance;
-        let eps = r / cb;
-        let centred = r <= 1e-12 * cb;
-        let alpha = if centred { self.first_pivot } else { e[1].atan2(e[0]) };
-        let kscale = omega / self.curves.omega_ref;
-        let (k, c) = self.local(eps, alpha, kscale);
-        let (t, dt) = rot(alpha);
-        let w = t * vv;
-        // local force f = −(K[:,0] r + C w)
-        let kcol = Vector2::new(k[0][(0, 0)], k[0][(1, 0)]);
-        let f_loc = -(kcol * r + c[0] * w);
-        let force = t.transpose() * f_loc;
-        let k_fixed = t.transpose() * k[0] * t;
-        let c_fixed = t.transpose() * c[0] * t;
-        let dfdv = -c_fixed;
-        let dfde = if centred {
-            // Limit at e = 0 along α = θ₀: only the r-derivative of the stiffness term and
-            // the damping's ε-derivative contribute; the force is −K_T(0) e − C_T v to first order.
-            -k_fixed
-        } else {
-            let u = Vector2::new(alpha.cos(), alpha.sin());
-            let n = Vector2::new(-alpha.sin(), alpha.cos());
-            let dkcol_de = Vector2::new(k[1][(0, 0)], k[1][(1, 0)]);
-            let dkcol_da = Vector2::new(k[2][(0, 0)], k[2][(1, 0)]);
-            let df_loc_dr = -(kcol + dkcol_de * (r / cb) + c[1] * w / cb);
-            let df_loc_da = -(dkcol_da * r + c[2] * w + c[0] * (dt * vv));
-            let df_dr = t.transpose() * df_loc_dr;
-            let df_da = dt.transpose() * f_loc + t.transpose() * df_loc_da;
-            df_dr * u.transpose() + df_da * n.transpose() / r
-        };
-        BearingState {
-            force: [force[0], force[1]],
-            dfde,
-            dfdv,
-            eps,
-            alpha,
-            k_fixed,
-            c_fixed,
-            out_of_range: eps > self.curves.eps_max,
-        }
+        self.state(e, v, omega, true)
+    }
+
+    fn evaluate_force(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
+        let s = self.state(e, v, omega, false);
+        (s.force, s.eps)
     }
 
     fn eps_max(&self) -> f64 {

@@ -35,6 +35,7 @@ pub mod pad;
 pub mod pad_forces;
 pub mod secant;
 pub mod spec;
+pub mod table_bank;
 pub mod user;
 
 pub use coefficients::{Coefficient, LoadAngle, LocalModel, MaxMin, Variant};

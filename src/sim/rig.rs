@@ -1,16 +1,23 @@
 //! Time-domain simulation of the Paper A rig (`ModelKind::TiltingPadRig`): rigid rotor,
 //! two tilting-pad bearings on brackets (`mechanics::tilting_pad_rig`), the bearing force law
 //! of Paper A (`bearing::force`) evaluated at every Newton iteration of every sub-step of the
-//! one stepper ([`crate::solver::stepper`]), its exact tangent in the 8 × 8 Newton tangent
-//! (modified Newton across steps, [`Refactorisation::across_steps`]: refreshed when the
-//! iteration slows down); sub-steps no longer than `solver.max_step` and
+//! one stepper ([`crate::solver::stepper`]), its exact tangent in the 8 × 8 Newton tangent,
+//! taken fresh at the first iterate of every sub-step ([`Refactorisation::default`],
+//! [`Reuse::EverySubstep`](crate::solver::stepper::Reuse::EverySubstep)): the film's tangent
+//! turns with the load angle, whose N-pad phase ψ = N(α − θ₀) moves by 2πN/480 ≈ 0.1 rad per
+//! sub-step on the synchronous orbit, so a tangent kept from the last sub-step contracted too
+//! slowly (3 iterations and a refactorisation in every sub-step: 4.3 iterations a sub-step,
+//! against 3.0 with the fresh one, the same number of factorisations; an 8 × 8 factorisation
+//! costs less than one evaluation of the two films); sub-steps no longer than `solver.max_step` and
 //! 1/`rig.steps_per_revolution` of a revolution. A sub-step whose journal left a bearing's
 //! coefficient map is discarded.
 //!
 //! Kernel: the equations in fixed-size 8-vectors and 8 × 8 matrices (no heap allocation in
 //! a step): M is diagonal, C = ΩG has two entries, K the brackets' diagonal; the two journal
-//! maps e = B q are 2 × 8. A factorisation and the residual at its point share one
-//! evaluation of each bearing's law (force and tangent).
+//! maps e = B q are 2 × 8; the tangent factorised on the stack ([`SmallLu`]). A factorisation
+//! and the residual at its point share one evaluation of each bearing's law (force and
+//! tangent); the other iterations evaluate the force alone
+//! ([`JournalForce::evaluate_force`]).
 //!
 //! Speed: the rig turns at the parameter `rig.speed` [rad/s]; the FMU input `f_grid` is not
 //! used (a test rig has no grid), nor `excitation` (no magnetic field), nor `T_hyd` and
@@ -35,9 +42,10 @@ use crate::bytes::{Reader, Writer};
 use crate::machine::Machine;
 use crate::mechanics::tilting_pad_rig::{RigParams, NDOF};
 use crate::solver::genalpha::Kinematics;
+use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, LU, U8};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2};
 use std::sync::Arc;
 
 type V8 = SVector<f64, NDOF>;
@@ -58,7 +66,7 @@ pub struct RigSim {
     k_bracket: f64,
     b: [SMatrix<f64, 2, NDOF>; 2],
     pub forces: JournalForces,
-    lu: Option<LU<f64, U8, U8>>,
+    lu: Option<SmallLu<NDOF>>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
 }
@@ -87,7 +95,7 @@ impl RigSim {
             jp_omega: p.j_p * p.speed,
             k_bracket: p.bracket_k,
             b: [bu, bl],
-            int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(NDOF, 0)),
+            int: Integration::new(&settings, Refactorisation::default(), State::zeros(NDOF, 0)),
             settings,
             forces,
             lu: None,
@@ -131,22 +139,38 @@ impl RigSim {
 }
 
 impl RigSim {
+    /// The journal displacement and velocity of bearing `i` at (q, v).
+    fn journal(&self, i: usize, q: &V8, v: &V8) -> ([f64; 2], [f64; 2]) {
+        let (e, ed) = (self.b[i] * q, self.b[i] * v);
+        ([e[0], e[1]], [ed[0], ed[1]])
+    }
+
     /// Both bearings' law at (q, v): force, tangent, ε (the largest ε is kept for the range
     /// check).
     fn bearings(&mut self, q: &V8, v: &V8) -> [BearingState; 2] {
         let st = |i: usize| {
-            let (e, ed) = (self.b[i] * q, self.b[i] * v);
-            self.forces.bearings[i]
-                .law
-                .evaluate([e[0], e[1]], [ed[0], ed[1]], self.p.speed)
+            let (e, ed) = self.journal(i, q, v);
+            self.forces.bearings[i].law.evaluate(e, ed, self.p.speed)
         };
         let s = [st(0), st(1)];
         self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
         s
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' states given.
-    fn residual_with(&self, at: &Point, st: &[BearingState; 2], out: &mut DVector<f64>) {
+    /// Both bearings' forces at (q, v) without their tangents (the residual's), the largest ε
+    /// kept as [`RigSim::bearings`] does.
+    fn bearing_forces(&mut self, q: &V8, v: &V8) -> [[f64; 2]; 2] {
+        let st = |i: usize| {
+            let (e, ed) = self.journal(i, q, v);
+            self.forces.bearings[i].law.evaluate_force(e, ed, self.p.speed)
+        };
+        let (s0, s1) = (st(0), st(1));
+        self.max_eps = self.max_eps.max(s0.1).max(s1.1);
+        [s0.0, s1.0]
+    }
+
+    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces given.
+    fn residual_with(&self, at: &Point, forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
         let (q, v, a) = (&at.q, &at.v, &at.a);
         let fu = self.p.unbalance_mass * self.p.unbalance_radius * self.p.speed * self.p.speed;
         let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
@@ -158,8 +182,8 @@ impl RigSim {
         }
         r[0] -= fu * cs;
         r[1] -= fu * sn;
-        for (b, s) in self.b.iter().zip(st) {
-            r -= b.transpose() * Vector2::new(s.force[0], s.force[1]);
+        for (b, f) in self.b.iter().zip(forces) {
+            r -= b.transpose() * Vector2::new(f[0], f[1]);
         }
         out.as_mut_slice().copy_from_slice(r.as_slice());
     }
@@ -175,10 +199,7 @@ impl RigSim {
         for (b, s) in self.b.iter().zip(st) {
             j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
         }
-        let lu = j.lu();
-        if !lu.is_invertible() {
-            return Err("integration failed: effective matrix is singular".into());
-        }
+        let lu = SmallLu::new(&j).ok_or("integration failed: effective matrix is singular")?;
         self.lu = Some(lu);
         Ok(())
     }
@@ -200,8 +221,8 @@ impl Dynamics for RigSim {
             V8::from_column_slice(at.q.as_slice()),
             V8::from_column_slice(at.v.as_slice()),
         );
-        let st = self.bearings(&q, &v);
-        self.residual_with(at, &st, out);
+        let f = self.bearing_forces(&q, &v);
+        self.residual_with(at, &f, out);
         Ok(())
     }
 
@@ -221,7 +242,7 @@ impl Dynamics for RigSim {
         );
         let st = self.bearings(&q, &v);
         self.factorise_with(c, &st)?;
-        self.residual_with(at, &st, out);
+        self.residual_with(at, &st.map(|s| s.force), out);
         Ok(())
     }
 
@@ -233,11 +254,11 @@ impl Dynamics for RigSim {
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
         let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
-        let mut x = V8::from_column_slice(r.as_slice());
-        if !lu.solve_mut(&mut x) {
-            return Err("integration failed: effective matrix is singular".into());
-        }
-        r.as_mut_slice().copy_from_slice(x.as_slice());
+        let x: &mut [f64; NDOF] = r
+            .as_mut_slice()
+            .try_into()
+            .map_err(|_| "residual of the wrong length")?;
+        lu.solve_in_place(x);
         Ok(())
     }
 

@@ -121,6 +121,8 @@ struct RimWork {
     rr: DVector<f64>,
     /// The poles' directions of the gap check ([`magnetic::pole_directions`], once per machine).
     poles: Vec<magnetic::PoleDirection>,
+    /// The nonlinear laws' state force ([`RimNonlinear::speed_force_into`]).
+    nl: DVector<f64>,
 }
 
 /// A steady periodic start: the static state (q, q̇) and the harmonics (order s, Ûₛ, frequency sΩ).
@@ -271,10 +273,25 @@ impl RimSim {
         d: &Drive,
         tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
     ) -> Result<Option<DVector<f64>>, String> {
+        let mut out = DVector::zeros(0);
+        Ok(self.state_force_into(q, v, theta, d, tangent, &mut out)?.then_some(out))
+    }
+
+    /// [`RimSim::state_force`] into `out` (`false`, `out` untouched, when no law is active),
+    /// without allocating once `out` has the length of q.
+    fn state_force_into(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        theta: f64,
+        d: &Drive,
+        tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+        out: &mut DVector<f64>,
+    ) -> Result<bool, String> {
         match self.active_nonlinear() {
-            None => Ok(None),
+            None => Ok(false),
             Some(nl) => nl
-                .speed_force(
+                .speed_force_into(
                     &self.model.p,
                     q,
                     v,
@@ -282,8 +299,9 @@ impl RimSim {
                     d.omega_s + v[SLOT],
                     self.field_of(d),
                     tangent,
+                    out,
                 )
-                .map(Some),
+                .map(|()| true),
         }
     }
 
@@ -564,11 +582,15 @@ impl Dynamics for RimSim {
         let r = &mut out.as_mut_slice()[..n];
         self.speed
             .residual_into(&at.q, &at.v, &at.a, at.theta, &d, true, r, &mut self.work.speed);
-        if let Some(f) = self.state_force(&at.q, &at.v, at.theta, &d, None)? {
+        let mut f = std::mem::take(&mut self.work.nl);
+        let active = self.state_force_into(&at.q, &at.v, at.theta, &d, None, &mut f);
+        if let Ok(true) = active {
             for i in 0..n {
                 r[i] -= f[i];
             }
         }
+        self.work.nl = f;
+        active?;
         if let Some(c) = c {
             Self::electrical_rows(out, n, &at.yd, &c);
         }
@@ -581,7 +603,10 @@ impl Dynamics for RimSim {
         let (d, cp) = self.drive_with(&at.q, &at.v, &at.y, &PathAt::decode(&at.u));
         let mut eff = self.speed.effective(&at.q, &at.v, &at.a, &d, [c.a, c.v, c.q]);
         // the state force's tangent: −c_q ∂R/∂q − c_v ∂R/∂q̇, rotor columns included
-        self.state_force(&at.q, &at.v, at.theta, &d, Some((&mut eff, c.q, c.v, true)))?;
+        let mut f = std::mem::take(&mut self.work.nl);
+        let active = self.state_force_into(&at.q, &at.v, at.theta, &d, Some((&mut eff, c.q, c.v, true)), &mut f);
+        self.work.nl = f;
+        active?;
         self.lu = Some(match cp {
             None => Factor::Ring(BorderedLu::new(&eff).map_err(|e| format!("effective matrix: {e}"))?),
             Some(cp) => Factor::Bordered(self.factorise_bordered(at, c, eff, &cp)?),

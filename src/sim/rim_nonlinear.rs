@@ -148,6 +148,17 @@ impl RimNonlinear {
 
     /// Fixed-frame journal state of every bearing for the rotating-frame hub state.
     pub fn bearing_states(&self, q: &[f64], v: &[f64], theta: f64, omega: f64) -> Vec<BearingState> {
+        self.bearing_states_iter(q, v, theta, omega).collect()
+    }
+
+    /// [`RimNonlinear::bearing_states`] one bearing after the other, without a vector.
+    fn bearing_states_iter<'a>(
+        &'a self,
+        q: &[f64],
+        v: &[f64],
+        theta: f64,
+        omega: f64,
+    ) -> impl Iterator<Item = BearingState> + 'a {
         let r = rot(theta);
         let h = Vector2::new(q[dof::XI], q[dof::ETA]);
         let hd = Vector2::new(v[dof::XI], v[dof::ETA]);
@@ -155,8 +166,7 @@ impl RimNonlinear {
         let ed = r * (hd + S * h * omega);
         self.bearings
             .iter()
-            .map(|b| b.evaluate([e[0], e[1]], [ed[0], ed[1]], omega))
-            .collect()
+            .map(move |b| b.evaluate([e[0], e[1]], [ed[0], ed[1]], omega))
     }
 
     /// Pad forces of bearing `i` for the rotating-frame hub state q at hub angle Θ, speed Ω
@@ -267,9 +277,31 @@ impl RimNonlinear {
         theta: f64,
         omega: f64,
         excitation: f64,
-        mut tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+        tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
     ) -> Result<DVector<f64>, String> {
         let mut r = DVector::zeros(q.len());
+        self.speed_force_into(p, q, v, theta, omega, excitation, tangent, &mut r)?;
+        Ok(r)
+    }
+
+    /// [`RimNonlinear::speed_force`] into `r` (resized to q's length when it differs, then
+    /// overwritten): the same arithmetic, no vector allocated for the film's state force.
+    #[allow(clippy::too_many_arguments)]
+    pub fn speed_force_into(
+        &self,
+        p: &RimParams,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        theta: f64,
+        omega: f64,
+        excitation: f64,
+        mut tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
+        r: &mut DVector<f64>,
+    ) -> Result<(), String> {
+        if r.len() != q.len() {
+            *r = DVector::zeros(q.len());
+        }
+        r.fill(0.0);
         let slot = dof::TWIST;
         let hub = [dof::XI, dof::ETA];
         if !self.bearings.is_empty() {
@@ -279,7 +311,7 @@ impl RimNonlinear {
             let w = Vector2::new(v[dof::XI], v[dof::ETA]) + sh * omega;
             let (kb, cb) = (p.bearing_k, p.bearing_c);
             let (mut f, mut de, mut dv) = (Vector2::zeros(), Matrix2::zeros(), Matrix2::zeros());
-            for st in self.bearing_states(q.as_slice(), v.as_slice(), theta, omega) {
+            for st in self.bearing_states_iter(q.as_slice(), v.as_slice(), theta, omega) {
                 f += Vector2::new(st.force[0], st.force[1]);
                 de += st.dfde;
                 dv += st.dfdv;
@@ -299,8 +331,8 @@ impl RimNonlinear {
                 let (e_s, ed_s) = (rt * h, rt * w);
                 let mut df_dom = Vector2::zeros();
                 for b in &self.bearings {
-                    let fp = b.evaluate([e_s[0], e_s[1]], [ed_s[0], ed_s[1]], omega + dw).force;
-                    let fm = b.evaluate([e_s[0], e_s[1]], [ed_s[0], ed_s[1]], omega - dw).force;
+                    let fp = b.evaluate_force([e_s[0], e_s[1]], [ed_s[0], ed_s[1]], omega + dw).0;
+                    let fm = b.evaluate_force([e_s[0], e_s[1]], [ed_s[0], ed_s[1]], omega - dw).0;
                     df_dom += Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
                 }
                 let dom = dv_h * sh + rt.transpose() * df_dom;
@@ -361,7 +393,7 @@ impl RimNonlinear {
                 }
             }
         }
-        Ok(r)
+        Ok(())
     }
 
     /// Power R_B·(ḣ + ΩSh) of the bearing remainder on the hub (stator-frame velocity seen

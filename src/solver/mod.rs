@@ -6,4 +6,5 @@ pub mod extrapolation;
 pub mod genalpha;
 pub mod harmonic;
 pub mod quadrature;
+pub mod small_lu;
 pub mod stepper;
