@@ -405,8 +405,7 @@ impl RimNonlinear {
         let h = Vector2::new(q[dof::XI], q[dof::ETA]);
         let w = Vector2::new(v[dof::XI], v[dof::ETA]) + S * h * omega;
         let f = self
-            .bearing_states(q.as_slice(), v.as_slice(), theta, omega)
-            .iter()
+            .bearing_states_iter(q.as_slice(), v.as_slice(), theta, omega)
             .fold(Vector2::zeros(), |acc, st| acc + Vector2::new(st.force[0], st.force[1]));
         let rb = rot(theta).transpose() * f + h * p.bearing_k + w * p.bearing_c;
         rb.dot(&w)
@@ -623,12 +622,13 @@ impl RimNonlinear {
     }
 }
 
-/// Largest journal eccentricity ratio over the bearings for the hub state q.
+/// Largest journal eccentricity ratio over the bearings for the hub state q (ε = |h|/c_b of
+/// each law, the hub at rest; nothing allocated).
 fn hub_eps(nl: &RimNonlinear, q: &DVector<f64>, omega: f64) -> f64 {
-    let z = vec![0.0; q.len()];
-    nl.bearing_states(q.as_slice(), &z, 0.0, omega)
+    let e = [q[dof::XI], q[dof::ETA]];
+    nl.bearings
         .iter()
-        .map(|s| s.eps)
+        .map(|b| b.evaluate_force(e, [0.0, 0.0], omega).1)
         .fold(0.0, f64::max)
 }
 
