@@ -68,7 +68,20 @@ impl TableBank {
     /// Every curve at ε = `e`: values, derivatives and integrals ([`Pchip::eval_full`]).
     #[inline]
     pub fn eval(&self, e: f64) -> BankValues {
-        self.eval_some(e, 0, true)
+        let b = HermiteBasis::at(&self.x, e);
+        let (lo, hi) = (b.i * CURVES, (b.i + 1) * CURVES);
+        let mut out = BankValues {
+            v: [0.0; CURVES],
+            dv: [0.0; CURVES],
+            int: [0.0; CURVES],
+        };
+        for c in 0..CURVES {
+            let [v, dv, iv] = b.combine(self.y[lo + c], self.y[hi + c], self.m[lo + c], self.m[hi + c]);
+            out.v[c] = v;
+            out.dv[c] = dv;
+            out.int[c] = self.cum[lo + c] + iv;
+        }
+        out
     }
 
     /// The curves at ε = `e` as a force law needs them: the first `secant` curves for their

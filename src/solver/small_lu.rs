@@ -139,7 +139,7 @@ mod tests {
         let mut a = SMatrix::<f64, 3, 3>::identity();
         a[(1, 1)] = 0.0;
         assert!(SmallLu::new(&a).is_none());
-        let x = SmallLu::new(&SMatrix::<f64, 3, 3>::identity() * 2.0).expect("regular");
+        let x = SmallLu::new(&(SMatrix::<f64, 3, 3>::identity() * 2.0)).expect("regular");
         let mut b = [2.0, 4.0, 6.0];
         x.solve_in_place(&mut b);
         assert_eq!(b, [1.0, 2.0, 3.0]);
