@@ -335,16 +335,6 @@ impl HermiteBasis {
         let iv = h * (s[0] * y0 + s[1] * m0 + s[2] * y1 + s[3] * m1);
         [v, dv, iv]
     }
-
-    /// The value and the integral of [`HermiteBasis::combine`] alone (the same arithmetic).
-    #[inline]
-    pub fn value_integral(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> (f64, f64) {
-        let (b, s, h) = (&self.b, &self.s, self.h);
-        let (m0, m1) = (m0 * h, m1 * h);
-        let v = b[0] * y0 + b[1] * m0 + b[2] * y1 + b[3] * m1;
-        let iv = h * (s[0] * y0 + s[1] * m0 + s[2] * y1 + s[3] * m1);
-        (v, iv)
-    }
 }
 
 /// One k^max or k^min curve.

@@ -195,10 +195,7 @@ impl TiltingPadForce {
         };
         let mut k = [Matrix2::zeros(); 3];
         let mut c = [Matrix2::zeros(); 3];
-        // the stiffness curves (the first eight) for their secants, the damping for its
-        // values (and slopes for a tangent), or its secants too
-        let secants = if self.secant_damping { 16 } else { 8 };
-        let bank = self.bank.as_ref().map(|b| (b, b.eval_some(eps, secants, tangent)));
+        let bank = self.bank.as_ref().map(|b| (b, b.eval(eps)));
         for coef in Coefficient::ALL {
             let ci = coef as usize;
             let stiff = coef.is_stiffness();

@@ -70,27 +70,6 @@ impl TableBank {
     pub fn eval(&self, e: f64) -> BankValues {
         let b = HermiteBasis::at(&self.x, e);
         let (lo, hi) = (b.i * CURVES, (b.i + 1) * CURVES);
-        let mut out = BankValues {
-            v: [0.0; CURVES],
-            dv: [0.0; CURVES],
-            int: [0.0; CURVES],
-        };
-        for c in 0..CURVES {
-            let [v, dv, iv] = b.combine(self.y[lo + c], self.y[hi + c], self.m[lo + c], self.m[hi + c]);
-            out.v[c] = v;
-            out.dv[c] = dv;
-            out.int[c] = self.cum[lo + c] + iv;
-        }
-        out
-    }
-
-    /// The curves at ε = `e` as a force law needs them: the first `secant` curves for their
-    /// secants (value and integral, no derivative), the others for their values and, with
-    /// `slopes`, their derivatives (no integral); what is not asked for is left zero.
-    #[inline]
-    pub fn eval_some(&self, e: f64, secant: usize, slopes: bool) -> BankValues {
-        let b = HermiteBasis::at(&self.x, e);
-        let (lo, hi) = (b.i * CURVES, (b.i + 1) * CURVES);
         let (y0, y1) = (&self.y[lo..lo + CURVES], &self.y[hi..hi + CURVES]);
         let (m0, m1) = (&self.m[lo..lo + CURVES], &self.m[hi..hi + CURVES]);
         let cum = &self.cum[lo..lo + CURVES];
@@ -100,30 +79,21 @@ impl TableBank {
             int: [0.0; CURVES],
         };
         for c in 0..CURVES {
-            if c < secant {
-                let (v, iv) = b.value_integral(y0[c], y1[c], m0[c], m1[c]);
-                out.v[c] = v;
-                out.int[c] = cum[c] + iv;
-            } else if slopes {
-                let [v, dv, _] = b.combine(y0[c], y1[c], m0[c], m1[c]);
-                out.v[c] = v;
-                out.dv[c] = dv;
-            } else {
-                out.v[c] = b.value_integral(y0[c], y1[c], m0[c], m1[c]).0;
-            }
+            let [v, dv, iv] = b.combine(y0[c], y1[c], m0[c], m1[c]);
+            out.v[c] = v;
+            out.dv[c] = dv;
+            out.int[c] = cum[c] + iv;
         }
         out
     }
 
-    /// Curve `c` as [`Pchip::eval`] (value, derivative) from [`TableBank::eval`]'s values
-    /// (or [`TableBank::eval_some`]'s, where it asked for them).
+    /// Curve `c` as [`Pchip::eval`] (value, derivative) from [`TableBank::eval`]'s values.
     #[inline]
     pub fn plain(&self, at: &BankValues, c: usize) -> (f64, f64) {
         (at.v[c], at.dv[c])
     }
 
-    /// Curve `c` as [`Pchip::secant`] at `e` from [`TableBank::eval`]'s values (or
-    /// [`TableBank::eval_some`]'s, where it asked for them).
+    /// Curve `c` as [`Pchip::secant`] at `e` from [`TableBank::eval`]'s values.
     #[inline]
     pub fn secant(&self, at: &BankValues, c: usize, e: f64) -> (f64, f64) {
         secant::from_integral(e, at.int[c], at.v[c], self.y[c], self.m[c])
@@ -159,18 +129,6 @@ mod tests {
                 let Curve::Table(t) = curve else { unreachable!() };
                 assert_eq!(bank.plain(&at, c), t.eval(e), "curve {c} at {e}");
                 assert_eq!(bank.secant(&at, c, e), t.secant(e), "secant of curve {c} at {e}");
-            }
-            for (secant, slopes) in [(8, true), (8, false), (16, false), (0, true)] {
-                let some = bank.eval_some(e, secant, slopes);
-                for c in 0..CURVES {
-                    if c < secant {
-                        assert_eq!(bank.secant(&some, c, e), bank.secant(&at, c, e));
-                    } else if slopes {
-                        assert_eq!(bank.plain(&some, c), bank.plain(&at, c));
-                    } else {
-                        assert_eq!(some.v[c], at.v[c]);
-                    }
-                }
             }
         }
     }
