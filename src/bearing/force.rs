@@ -193,8 +193,8 @@ impl TiltingPadForce {
             first_pivot: self.first_pivot,
             variant: self.variant,
         };
-        let mut k = [Matrix2::zeros(); 3];
-        let mut c = [Matrix2::zeros(); 3];
+        // value, ∂/∂ε, ∂/∂α of the eight coefficients (k then c, each in the order ξξ, ξη, ηξ, ηη)
+        let mut out = [[0.0; 8]; 3];
         let bank = self.bank.as_ref().map(|b| (b, b.eval(eps)));
         for coef in Coefficient::ALL {
             let ci = coef as usize;
@@ -213,15 +213,19 @@ impl TiltingPadForce {
                 }
             };
             let (v, dv, da) = model.eval(coef, kp, km, dkp, dkm, cp, sp);
-            let (i, j) = coef.index();
-            let (target, s) = if stiff { (&mut k, kscale) } else { (&mut c, 1.0) };
-            target[0][(i, j)] = v * s;
+            let s = if stiff { kscale } else { 1.0 };
+            out[0][ci] = v * s;
             if tangent {
-                target[1][(i, j)] = dv * s;
-                target[2][(i, j)] = da * s;
+                out[1][ci] = dv * s;
+                out[2][ci] = da * s;
             }
         }
-        (k, c)
+        // Coefficient::index: ξξ (0, 0), ξη (0, 1), ηξ (1, 0), ηη (1, 1)
+        let m = |o: &[f64; 8], at: usize| Matrix2::new(o[at], o[at + 1], o[at + 2], o[at + 3]);
+        (
+            [m(&out[0], 0), m(&out[1], 0), m(&out[2], 0)],
+            [m(&out[0], 4), m(&out[1], 4), m(&out[2], 4)],
+        )
     }
 
     /// [`JournalForce::evaluate`] with `tangent`; without it the force, ε and the
