@@ -122,14 +122,18 @@ impl PivotPhase {
     #[inline]
     fn at(&self, ca: f64, sa: f64) -> (f64, f64) {
         let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
-        // z^N by squaring: at most 64 passes (the bits of N)
-        let (mut z, mut n, mut acc) = ((ca, sa), self.pads, (1.0, 0.0));
-        while n > 0 {
-            if n & 1 == 1 {
+        // z^N by squaring, one pass per bit of N (bounded by the width of usize, whatever N;
+        // N ≤ 32 pads takes at most 6)
+        let (mut z, mut acc) = ((ca, sa), (1.0, 0.0));
+        for bit in 0..usize::BITS {
+            let rest = self.pads >> bit;
+            if rest == 0 {
+                break;
+            }
+            if rest & 1 == 1 {
                 acc = mul(acc, z);
             }
-            n >>= 1;
-            if n > 0 {
+            if rest > 1 {
                 z = mul(z, z);
             }
         }
@@ -432,6 +436,24 @@ mod tests {
                             );
                         }
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_pad_phase_without_trigonometry_is_the_angle_n_alpha_minus_n_theta0() {
+        for pads in 1..=32 {
+            for theta0 in [0.0, 0.1, -2.3] {
+                let ph = PivotPhase::new(pads, theta0);
+                for k in 0..50 {
+                    let alpha = -3.1 + 0.1237 * k as f64;
+                    let (cp, sp) = ph.at(alpha.cos(), alpha.sin());
+                    let psi = pads as f64 * (alpha - theta0);
+                    assert!(
+                        (cp - psi.cos()).abs() < 1e-13 && (sp - psi.sin()).abs() < 1e-13,
+                        "N = {pads}, θ₀ = {theta0}, α = {alpha}: ({cp}, {sp}) against ψ = {psi}"
+                    );
                 }
             }
         }
