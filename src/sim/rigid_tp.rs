@@ -22,7 +22,9 @@
 //!
 //! # Integration
 //! The one stepper ([`crate::solver::stepper`]) on the residual of these nine equations at the
-//! intermediate point, with the 9 × 9 tangent at fixed size (a step allocates nothing;
+//! intermediate point (the films' forces alone, [`JournalForce::evaluate_force`], where no
+//! tangent is taken), with the 9 × 9 tangent at fixed size, factorised on the stack
+//! ([`SmallLu`]; a step allocates nothing;
 //! modified Newton across steps,
 //! [`Refactorisation::across_steps`]: refreshed when the rotor speed drifts, the step length,
 //! excitation or breaker changes, or the iteration slows): mass with the
@@ -53,9 +55,10 @@ use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::Rigid4DofParams;
 use crate::solver::genalpha::Kinematics;
+use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4, LU, U9};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2, Vector4};
 use std::sync::Arc;
 
 type V8 = SVector<f64, SLOT>;
@@ -94,7 +97,7 @@ pub struct RigidTiltingPadSim {
     g8: M8,
     k8: M8,
     b9: [B9; 2],
-    lu: Option<LU<f64, U9, U9>>,
+    lu: Option<SmallLu<NDOF>>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
 }
@@ -354,12 +357,27 @@ impl RigidTiltingPadSim {
         s
     }
 
-    /// The nine equations of the module doc at the point, the films' states given.
+    /// Both films' forces alone at (B q, B q̇) and speed Ω (a residual's;
+    /// [`JournalForce::evaluate_force`]), the largest ε kept as [`Self::bearing_states`] does.
+    fn bearing_forces(&mut self, q: &V9, v: &V9, omega: f64) -> [[f64; 2]; 2] {
+        self.forces.omega = omega;
+        let st = |i: usize| {
+            let (e, ed) = (self.b9[i] * q, self.b9[i] * v);
+            self.forces.bearings[i]
+                .law
+                .evaluate_force([e[0], e[1]], [ed[0], ed[1]], omega)
+        };
+        let (s0, s1) = (st(0), st(1));
+        self.max_eps = self.max_eps.max(s0.1).max(s1.1);
+        [s0.0, s1.0]
+    }
+
+    /// The nine equations of the module doc at the point, the films' forces given.
     fn residual_with(
         &self,
         at: &Point,
         omega: f64,
-        st: &[BearingState; 2],
+        forces: &[[f64; 2]; 2],
         out: &mut DVector<f64>,
     ) -> Result<(), String> {
         let q8 = V8::from_column_slice(&at.q.as_slice()[..SLOT]);
@@ -368,8 +386,8 @@ impl RigidTiltingPadSim {
         let fm = self.magnetic_residual(&at.q, at.theta)?;
         let lat = self.m8 * a8 + self.g8 * v8 * omega + self.k8 * q8;
         let mut f = V9::zeros();
-        for (b, s) in self.b9.iter().zip(st) {
-            f += b.transpose() * Vector2::new(s.force[0], s.force[1]);
+        for (b, s) in self.b9.iter().zip(forces) {
+            f += b.transpose() * Vector2::new(s[0], s[1]);
         }
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
@@ -426,17 +444,15 @@ impl RigidTiltingPadSim {
         for (i, b) in self.b9.iter().enumerate() {
             let (e, ed) = (b * q, b * v);
             let law = &self.forces.bearings[i].law;
-            let fp = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega + dw).force;
-            let fm = law.evaluate([e[0], e[1]], [ed[0], ed[1]], omega - dw).force;
+            let fp = law.evaluate_force([e[0], e[1]], [ed[0], ed[1]], omega + dw).0;
+            let fm = law.evaluate_force([e[0], e[1]], [ed[0], ed[1]], omega - dw).0;
             let d = b.transpose() * Vector2::new(fp[0] - fm[0], fp[1] - fm[1]) / (2.0 * dw);
             for r in 0..SLOT {
                 c[(r, SLOT)] -= d[r];
             }
         }
-        let lu = (m * co.a + c * co.v + k * co.q).lu();
-        if !lu.is_invertible() {
-            return Err("integration failed: effective matrix is singular".into());
-        }
+        let lu = SmallLu::new(&(m * co.a + c * co.v + k * co.q))
+            .ok_or("integration failed: effective matrix is singular")?;
         self.lu = Some(lu);
         Ok(())
     }
@@ -460,8 +476,8 @@ impl Dynamics for RigidTiltingPadSim {
 
     fn residual_into(&mut self, at: &Point, out: &mut DVector<f64>) -> Result<(), String> {
         let (omega, q, v) = self.kinematics(at);
-        let st = self.bearing_states(&q, &v, omega);
-        self.residual_with(at, omega, &st, out)
+        let f = self.bearing_forces(&q, &v, omega);
+        self.residual_with(at, omega, &f, out)
     }
 
     fn factorise(&mut self, at: &Point, co: &Coefficients) -> Result<(), String> {
@@ -474,7 +490,7 @@ impl Dynamics for RigidTiltingPadSim {
         let (omega, q, v) = self.kinematics(at);
         let st = self.bearing_states(&q, &v, omega);
         self.factorise_with(at, co, omega, &q, &v, &st)?;
-        self.residual_with(at, omega, &st, out)
+        self.residual_with(at, omega, &st.map(|s| s.force), out)
     }
 
     fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
@@ -485,11 +501,11 @@ impl Dynamics for RigidTiltingPadSim {
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
         let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
-        let mut x = V9::from_column_slice(r.as_slice());
-        if !lu.solve_mut(&mut x) {
-            return Err("integration failed: effective matrix is singular".into());
-        }
-        r.as_mut_slice().copy_from_slice(x.as_slice());
+        let x: &mut [f64; NDOF] = r
+            .as_mut_slice()
+            .try_into()
+            .map_err(|_| "residual of the wrong length")?;
+        lu.solve_in_place(x);
         Ok(())
     }
 
