@@ -7,4 +7,5 @@ pub mod genalpha;
 pub mod harmonic;
 pub mod quadrature;
 pub mod ring_kernel;
+pub mod small_lu;
 pub mod stepper;
