@@ -253,11 +253,11 @@ fn reference(opts: &Opts) -> Value {
         let mut s = sim(&set);
         s.set_state(q0.clone(), v0.clone()).unwrap();
         let n = (t_end / comm).round() as usize;
-        let mut states = vec![s.state().q.iter().copied().collect::<Vec<_>>()];
+        let mut states = vec![s.physical_state().x.q.iter().copied().collect::<Vec<_>>()];
         let t0 = Instant::now();
         for _ in 0..n {
             s.step(comm, &Inputs::default()).unwrap();
-            states.push(s.state().q.iter().copied().collect());
+            states.push(s.physical_state().x.q.iter().copied().collect());
         }
         (t0.elapsed().as_secs_f64(), states)
     };
