@@ -3,8 +3,7 @@
 //! with the salient-pole model's states, and on tilting pads), the Paper A rig and the
 //! flexible rim (the default machine with the salient-pole model, `paper_b`, full and reduced,
 //! and on tilting pads, whose film's state force goes into a work vector) run on fixed-size
-//! kernels, work buffers and the stepper's buffers: a step allocates nothing. (The reduced rim
-//! on tilting pads still builds its film force as a vector: not asserted here.)
+//! kernels, work buffers and the stepper's buffers: a step allocates nothing.
 
 use hydrogenerator::machine::Machine;
 use hydrogenerator::sim::{self, Inputs, MachineSim};
@@ -90,6 +89,7 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
         ("paper_b", &[("rim.reduction", 1.0)][..]),
         ("prototype", &[("rim.reduction", 1.0), ("magnetic.model", 1.0)][..]),
         ("prototype_tilting_pad", &[][..]),
+        ("prototype_tilting_pad", &[("rim.reduction", 1.0)][..]),
     ] {
         for h in [1e-3, 1e-2] {
             let n = per_step(name, set, h, 20);

@@ -279,31 +279,16 @@ impl RimNonlinear {
         excitation: f64,
         tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
     ) -> Result<DVector<f64>, String> {
-        self.speed_force_of(p, q, v, theta, omega, excitation, tangent, true)
-    }
-
-    /// [`RimNonlinear::speed_force`], the Maxwell remainder left out unless `maxwell`: the
-    /// bearings' part reads and writes only the hub rows and the rotor slot (ξ, η, ψ), so that
-    /// it applies to any coordinates that keep those three physical (the reduced rim's).
-    #[allow(clippy::too_many_arguments)]
-    pub fn speed_force_of(
-        &self,
-        p: &RimParams,
-        q: &DVector<f64>,
-        v: &DVector<f64>,
-        theta: f64,
-        omega: f64,
-        excitation: f64,
-        tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
-        maxwell: bool,
-    ) -> Result<DVector<f64>, String> {
         let mut r = DVector::zeros(q.len());
-        self.speed_force_into(p, q, v, theta, omega, excitation, tangent, maxwell, &mut r)?;
+        self.speed_force_into(p, q, v, theta, omega, excitation, tangent, true, &mut r)?;
         Ok(r)
     }
 
-    /// [`RimNonlinear::speed_force_of`] into `r` (resized to q's length when it differs, then
-    /// overwritten): the same arithmetic, no vector allocated for the film's state force.
+    /// [`RimNonlinear::speed_force`] into `r` (resized to q's length when it differs, then
+    /// overwritten): the same arithmetic, no vector allocated for the film's state force; the
+    /// Maxwell remainder left out unless `maxwell` — the bearings' part reads and writes only the
+    /// hub rows and the rotor slot (ξ, η, ψ), so that it applies to any coordinates that keep
+    /// those three physical (the reduced rim's).
     #[allow(clippy::too_many_arguments)]
     pub fn speed_force_into(
         &self,

@@ -79,6 +79,8 @@ pub(crate) struct Reduction {
     rhs: Vec<f64>,
     /// The hub block of the tilting-pad film's tangent.
     hub_tangent: Option<RingArrow<f64>>,
+    /// The tilting-pad films' generalised force of a residual (kept: no allocation in a step).
+    film: DVector<f64>,
 }
 
 impl Reduction {
@@ -107,6 +109,7 @@ impl Reduction {
             dim: 0,
             rhs: Vec::new(),
             hub_tangent: None,
+            film: DVector::zeros(0),
             basis: Arc::new(basis),
         }
     }
@@ -248,19 +251,20 @@ fn by_operators(red: &Reduction) -> bool {
 }
 
 /// The tilting-pad films' generalised force at the reduced point (hub rows and rotor slot,
-/// physical coordinates of z: [`RimNonlinear::speed_force_of`] without the Maxwell part), its
-/// tangent into `tangent` (a ring-arrow matrix whose hub block is the one used); `None`
-/// without bearings.
+/// physical coordinates of z: [`RimNonlinear::speed_force_into`] without the Maxwell part), its
+/// tangent into `tangent` (a ring-arrow matrix whose hub block is the one used), the force
+/// into `out` (resized to z's length once); false without bearings (`out` untouched).
 fn film_force(
     sim: &RimSim,
     p: &Point,
     d: &Drive,
     tangent: Option<(&mut RingArrow<f64>, f64, f64, bool)>,
-) -> Result<Option<DVector<f64>>, String> {
+    out: &mut DVector<f64>,
+) -> Result<bool, String> {
     match sim.active_nonlinear().filter(|nl| !nl.bearings.is_empty()) {
-        None => Ok(None),
+        None => Ok(false),
         Some(nl) => nl
-            .speed_force_of(
+            .speed_force_into(
                 &sim.model.p,
                 &p.q,
                 &p.v,
@@ -269,8 +273,9 @@ fn film_force(
                 sim.field_of(d),
                 tangent,
                 false,
+                out,
             )
-            .map(Some),
+            .map(|()| true),
     }
 }
 
@@ -427,7 +432,7 @@ impl Reduced<'_> {
             // the film's tangent lives on the hub rows and columns (ξ, η, ψ), shared with z
             let ra = red.hub_tangent.get_or_insert_with(|| RingArrow::zeros(3));
             ra.hh.fill(0.0);
-            film_force(sim, p, &d, Some((ra, c.q, c.v, true)))?;
+            film_force(sim, p, &d, Some((ra, c.q, c.v, true)), &mut red.film)?;
             for i in 0..3 {
                 for j in 0..3 {
                     red.jm[(i, j)] += ra.hh[(i, j)];
@@ -556,9 +561,9 @@ impl Dynamics for Reduced<'_> {
                 out.as_mut_slice(),
                 &mut red.work,
             );
-            if let Some(f) = film_force(sim, p, &d, None)? {
+            if film_force(sim, p, &d, None, &mut red.film)? {
                 for i in 0..k {
-                    out[i] -= f[i];
+                    out[i] -= red.film[i];
                 }
             }
             maxwell_force(
