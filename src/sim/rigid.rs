@@ -190,28 +190,28 @@ impl RigidSim {
 
     /// The electrical side at a state at time t of the step (salient-pole model only).
     fn coupling(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, t: f64) -> Option<Coupling> {
-        self.coupling_with(q, v, y, &self.path.at_time(t))
+        self.coupling_with(q, v, y, &self.path.at_time(t), false)
     }
 
-    /// The electrical side at a point with the inputs `u` (salient-pole model only).
-    fn coupling_with(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, u: &PathAt) -> Option<Coupling> {
-        self.elec
-            .as_ref()
-            .map(|e| e.machine.couple(&Self::xel(y), &self.terminal(q, v, u)))
-    }
-
-    /// [`RigidSim::coupling_with`] for the residual: the forces and the state rates only
-    /// ([`crate::electrical::machine::ElectricalMachine::couple_forces`], no Jacobian: the tangent is built apart).
-    fn coupling_forces_with(
+    /// The electrical side at a point with the inputs `u` (salient-pole model only); with
+    /// `forces` only the values of [`crate::electrical::machine::ElectricalMachine::couple_forces`]
+    /// (the residual's: forces and state rates, no Jacobian — the tangent is built apart).
+    fn coupling_with(
         &self,
         q: &DVector<f64>,
         v: &DVector<f64>,
         y: &DVector<f64>,
         u: &PathAt,
+        forces: bool,
     ) -> Option<Coupling> {
-        self.elec
-            .as_ref()
-            .map(|e| e.machine.couple_forces(&Self::xel(y), &self.terminal(q, v, u)))
+        self.elec.as_ref().map(|e| {
+            let (x, t) = (Self::xel(y), self.terminal(q, v, u));
+            if forces {
+                e.machine.couple_forces(&x, &t)
+            } else {
+                e.machine.couple(&x, &t)
+            }
+        })
     }
 
     /// The field the radial pull sees, relative to `magnetic.flux_density`: e (`paper_b`) or
@@ -356,7 +356,7 @@ impl RigidSim {
     fn residual_at(&self, at: &Point, r: &mut DVector<f64>) -> Result<(), String> {
         let (q, v, a, theta) = (&at.q, &at.v, &at.a, at.theta);
         let u = PathAt::decode(&at.u);
-        let c = self.coupling_forces_with(q, v, &at.y, &u);
+        let c = self.coupling_with(q, v, &at.y, &u, true);
         let omega = self.p.speed(u.f_grid) + v[SLOT];
         let e = Self::field_with(c.as_ref(), &u);
         let e2 = e * e;
@@ -436,7 +436,7 @@ impl RigidSim {
     /// exact blocks of its torque, pull and states (module doc).
     fn effective(&self, at: &Point, cf: &Coefficients) -> Result<Factor, String> {
         let u = PathAt::decode(&at.u);
-        let c = self.coupling_with(&at.q, &at.v, &at.y, &u);
+        let c = self.coupling_with(&at.q, &at.v, &at.y, &u, false);
         let e = Self::field_with(c.as_ref(), &u);
         let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, e, &u.inputs(), u.phi);
         let mech = m * cf.a + cc * cf.v + k * cf.q;
