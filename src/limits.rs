@@ -55,6 +55,32 @@ pub const NEWTON_STAGNATION: f64 = 1e-7;
 /// Without the bound, `fmi2DoStep(0, 1e6)` with no stop time ran 10⁹ sub-steps (≈ 4 h).
 pub const MAX_SUBSTEPS_PER_STEP: usize = 100_000;
 
+/// Most revolutions of the Paper A rig's steady start (`init.steady_state`,
+/// [`crate::sim::rig`]): the pre-roll stops at the first revolution after which the state is
+/// periodic to [`PREROLL_PERIODIC_TOLERANCE`], else after this many.
+///
+/// Why 40: the former fixed pre-roll, which decayed the start transient of the preset far
+/// below round-off (measured: the state one revolution apart differs by 4.2, 8e-5, 8e-10
+/// and then ≈ 2e-12 of the clearance after revolutions 1, 2, 3, 4 at 1500 rpm, 4.2, 2e-4,
+/// 5e-9, 3e-12 at 2000 rpm: the film damps the start by ~1e-4 a revolution), so a rig that
+/// needs all 40 is ten times less damped than the preset. Each revolution is one call of
+/// `rig.steps_per_revolution` ≤ [`MAX_SUBSTEPS_PER_STEP`] sub-steps.
+pub const PREROLL_MAX_REVOLUTIONS: usize = 40;
+
+/// The rig's pre-roll ([`PREROLL_MAX_REVOLUTIONS`]) stops when the state after a revolution
+/// equals the state one revolution earlier to this tolerance, in units of the bearing
+/// clearance (positions; velocities over Ω, accelerations over Ω²:
+/// [`crate::sim::rig::periodic_distance`]), and the estimated distance to the periodic
+/// orbit, d·r/(1 − r) with r the ratio of the last two distances (a contraction's remaining
+/// sum), is below it too.
+///
+/// Why 1e-7: the remaining start transient is then below 1e-7 of the clearance (ε to 1e-7),
+/// two orders below the time discretisation's own error at the default 480 sub-steps a
+/// revolution (2e-5 of ε, `docs/models.md#rig-time-step`), and four orders above the round-off
+/// floor of the distance (≤ 1e-11 over 40 revolutions, the Newton tolerance
+/// [`NEWTON_RTOL`] on the accelerations), so that the test cannot chase round-off.
+pub const PREROLL_PERIODIC_TOLERANCE: f64 = 1e-7;
+
 // ---- user files ----
 //
 // Files the user names (machine files, their coefficient tables) are read only when they are

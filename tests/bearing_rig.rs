@@ -183,3 +183,127 @@ fn load_angle_independent_models_bracket_the_mean_orbit() {
         assert!(d.abs() < 0.07, "{la:?}: {d}");
     }
 }
+
+/// One revolution of the settled orbit sampled at 60 equal times (a sub-grid of every
+/// `rig.steps_per_revolution` that is a multiple of 60, so that the quantities are
+/// functionals of the solution at the same times on every grid): the forward synchronous
+/// radius |⟨z e^{−iΘ}⟩| of the rotor centre, the upper bearing's mean and largest ε, the film
+/// margin 1 − ε_max, its mean, largest and smallest |F| and the amplitude of the 8× harmonic
+/// of |F| (the octagon of Paper A Fig. 9). The study of `docs/models.md#rig-time-step`
+/// (`examples/rig_convergence.rs`).
+fn settled_quantities(steps_per_rev: usize) -> [f64; 8] {
+    use num_complex::Complex64;
+    let v = values();
+    let mut p = RigParams::from_values(&v).unwrap();
+    p.steps_per_rev = steps_per_rev;
+    let f: Arc<dyn JournalForce> = Arc::new(law().clone());
+    let mut s = RigSim::new(p, SolverSettings::from_values(&v).unwrap(), f.clone(), f);
+    s.initialize(0.0, &Inputs::default()).unwrap();
+    const K: usize = 60;
+    let h = 2.0 * PI / s.p.speed / K as f64;
+    let (mut fw, mut a8) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+    let (mut e_sum, mut e_max, mut f_sum, mut f_max, mut f_min) = (0.0, 0.0f64, 0.0, 0.0f64, f64::MAX);
+    for k in 0..K {
+        let o = s.outputs();
+        fw += Complex64::new(o.shaft_x, o.shaft_y) * Complex64::from_polar(1.0, -o.angle) / K as f64;
+        let f = o.bearing_upper_fx.hypot(o.bearing_upper_fy);
+        a8 += f * Complex64::from_polar(2.0 / K as f64, -8.0 * 2.0 * PI * k as f64 / K as f64);
+        e_sum += o.bearing_upper_eccentricity;
+        e_max = e_max.max(o.bearing_upper_eccentricity);
+        f_sum += f;
+        f_max = f_max.max(f);
+        f_min = f_min.min(f);
+        s.step(h, &Inputs::default()).unwrap();
+    }
+    let k = K as f64;
+    [
+        fw.norm(),
+        e_sum / k,
+        e_max,
+        1.0 - e_max,
+        f_sum / k,
+        f_max,
+        f_min,
+        a8.norm(),
+    ]
+}
+
+/// The rig's time discretisation (generalized-α, sub-steps of 1/N of a revolution) converges
+/// at second order, and at the preset's N every reported quantity is within 0.1 % of its
+/// limit (Richardson's extrapolation of the grids 2N and 4N): the criterion of
+/// `docs/models.md#rig-time-step`. Measured at N = 480: errors 2e-5 (orbit radius, ε), 5e-5
+/// (film margin), 0.9e-4 … 1.3e-4 (|F|), 9.8e-4 (octagon amplitude); N = 240 gives 3.9e-3 on
+/// the octagon amplitude and would fail.
+#[test]
+fn time_step_converges_at_second_order_and_the_preset_is_within_its_bound() {
+    const NAMES: [&str; 8] = [
+        "r1",
+        "eps_mean",
+        "eps_max",
+        "1-eps_max",
+        "F_mean",
+        "F_max",
+        "F_min",
+        "A8",
+    ];
+    let n = RigParams::from_values(&values()).unwrap().steps_per_rev;
+    let (a, b, c) = (
+        settled_quantities(n),
+        settled_quantities(2 * n),
+        settled_quantities(4 * n),
+    );
+    for i in 0..8 {
+        let order = ((a[i] - b[i]) / (b[i] - c[i])).abs().log2();
+        let limit = c[i] + (c[i] - b[i]) / 3.0;
+        let err = (a[i] - limit) / limit;
+        eprintln!(
+            "{:10} N = {n}: {:.8e}, observed order {order:.3}, error {err:+.3e} of the limit {limit:.8e}",
+            NAMES[i], a[i]
+        );
+        assert!((order - 2.0).abs() < 0.1, "{}: order {order}", NAMES[i]);
+        assert!(err.abs() < 1e-3, "{}: error {err:e} at N = {n}", NAMES[i]);
+    }
+}
+
+/// The steady start stops as soon as a revolution leaves the state unchanged (to 1e-7 of the
+/// clearance, `limits::PREROLL_PERIODIC_TOLERANCE`), long before its bound of 40 revolutions,
+/// and the state it stops at is on the orbit: ten more revolutions change it by no more.
+#[test]
+fn steady_start_stops_on_the_periodic_orbit() {
+    use hydrogenerator::sim::rig::periodic_distance;
+    let v = values();
+    let p = RigParams::from_values(&v).unwrap();
+    let f: Arc<dyn JournalForce> = Arc::new(law().clone());
+    let mut s = RigSim::new(p.clone(), SolverSettings::from_values(&v).unwrap(), f.clone(), f);
+    let notices = s.initialize(0.0, &Inputs::default()).unwrap();
+    assert!(
+        notices.iter().all(|n| !n.warning),
+        "{:?}",
+        notices.iter().map(|n| &n.text).collect::<Vec<_>>()
+    );
+    let substeps = s.stepper_stats().unwrap().substeps;
+    let revolutions = substeps as f64 / p.steps_per_rev as f64;
+    eprintln!("steady start: {revolutions} revolutions ({substeps} sub-steps)");
+    assert!(revolutions <= 5.0, "{revolutions} revolutions");
+    let clearance = v.0["bearing.upper.clearance"];
+    let scales = [
+        clearance,
+        clearance,
+        clearance / (0.5 * p.span),
+        clearance / (0.5 * p.span),
+        clearance,
+        clearance,
+        clearance,
+        clearance,
+    ];
+    let start = s.state().clone();
+    let period = 2.0 * PI / p.speed;
+    s.step(period, &Inputs::default()).unwrap();
+    let one = periodic_distance(&start, s.state(), p.speed, &scales);
+    for _ in 0..10 {
+        s.step(period, &Inputs::default()).unwrap();
+    }
+    let eleven = periodic_distance(&start, s.state(), p.speed, &scales);
+    eprintln!("one revolution after the start: {one:.2e}, eleven: {eleven:.2e}");
+    assert!(one < 1e-7 && eleven < 1e-7, "{one:e} {eleven:e}");
+}

@@ -27,11 +27,12 @@
 //! Coefficients: at construction each bearing's pad-assembly solver computes its
 //! k^max/k^min(ε) map at the rig speed (a few seconds; identical bearings are computed once).
 //!
-//! Start: at rest, centred, at t0. With `init.steady_state` the rig first runs 40
-//! revolutions internally (the film damping decays the start transient by many orders in
-//! that time) and starts from there at t0, the rotor angle continuing
-//! from the pre-roll (only its value mod 2π matters), so that outputs begin on the periodic
-//! orbit.
+//! Start: at rest, centred, at t0. With `init.steady_state` the rig first runs whole
+//! revolutions internally until its state is periodic ([`RigSim::preroll`]: a revolution
+//! changes it by less than 1e-7 of the clearance; at most 40 revolutions; the film damps the
+//! start transient by ~1e-4 a revolution, so the preset needs 3) and starts from there at t0,
+//! the rotor angle continuing from the pre-roll (only its value mod 2π matters), so that
+//! outputs begin on the periodic orbit.
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
@@ -51,8 +52,27 @@ use std::sync::Arc;
 type V8 = SVector<f64, NDOF>;
 type M8 = SMatrix<f64, NDOF, NDOF>;
 
-/// Revolutions run before t0 when `init.steady_state` is set.
-pub const PREROLL_REVOLUTIONS: f64 = 40.0;
+/// Most revolutions run before t0 when `init.steady_state` is set
+/// ([`crate::limits::PREROLL_MAX_REVOLUTIONS`]; the rig stops earlier once its state is periodic,
+/// [`RigSim::preroll`]).
+pub const PREROLL_REVOLUTIONS: f64 = crate::limits::PREROLL_MAX_REVOLUTIONS as f64;
+
+/// Distance between two states of the rig one revolution apart, in the state's natural
+/// units: max over the DOFs i of |Δq_i|/s_i, |Δv_i|/(Ω s_i) and |Δa_i|/(Ω² s_i), s_i the
+/// scale of DOF i (the bearing clearance for a displacement, the clearance over half the
+/// span for a tilt: [`Equations::unknowns`](super::equations::Equations::unknowns)). Zero on
+/// a periodic orbit sampled once a revolution.
+pub fn periodic_distance(a: &Kinematics, b: &Kinematics, omega: f64, scales: &[f64]) -> f64 {
+    let w = omega.max(f64::MIN_POSITIVE);
+    let mut d = 0.0f64;
+    for (i, s) in scales.iter().enumerate() {
+        d = d
+            .max((a.q[i] - b.q[i]).abs() / s)
+            .max((a.v[i] - b.v[i]).abs() / (w * s))
+            .max((a.a[i] - b.a[i]).abs() / (w * w * s));
+    }
+    d
+}
 
 #[derive(Clone)]
 pub struct RigSim {
@@ -129,6 +149,42 @@ impl RigSim {
 
     pub fn angle(&self) -> f64 {
         self.int.state.theta
+    }
+
+    /// The steady start: whole revolutions (one [`Integrated::advance`] of `rig.steps_per_revolution`
+    /// sub-steps each) from the current state until the state after a revolution equals the
+    /// state a revolution earlier, [`periodic_distance`] d ≤
+    /// [`PREROLL_PERIODIC_TOLERANCE`](crate::limits::PREROLL_PERIODIC_TOLERANCE), and the
+    /// distance still to go, estimated as d·r/(1 − r) for the ratio r of the last two distances
+    /// (the tail of a geometric contraction), is below it as well; at most
+    /// [`PREROLL_MAX_REVOLUTIONS`](crate::limits::PREROLL_MAX_REVOLUTIONS). The period map of
+    /// the rig is a contraction onto its periodic orbit (the film damps the start transient by
+    /// ~1e-4 a revolution on the preset), so the state it stops at is on the orbit to the
+    /// tolerance. Returns the revolutions run, the last distance and whether it is periodic.
+    pub fn preroll(&mut self) -> Result<(usize, f64, bool), SimError> {
+        use crate::limits::{PREROLL_MAX_REVOLUTIONS, PREROLL_PERIODIC_TOLERANCE as TOL};
+        let period = 2.0 * std::f64::consts::PI / self.p.speed;
+        self.check_step(period)
+            .map_err(|e| SimError::Input(format!("the start's pre-roll, one revolution a step: {e}")))?;
+        let scales: Vec<f64> = super::equations::Equations::unknowns(self)
+            .dofs
+            .iter()
+            .map(|u| u.scale)
+            .collect();
+        let mut prev = self.int.state.x.clone();
+        let mut last = f64::INFINITY;
+        for rev in 1..=PREROLL_MAX_REVOLUTIONS {
+            self.advance(period)?;
+            let d = periodic_distance(&prev, &self.int.state.x, self.p.speed, &scales);
+            let r = d / last;
+            let rest = if r < 1.0 { d * r / (1.0 - r) } else { f64::INFINITY };
+            if d <= TOL && rest <= TOL {
+                return Ok((rev, d, true));
+            }
+            last = d;
+            prev.clone_from(&self.int.state.x);
+        }
+        Ok((PREROLL_MAX_REVOLUTIONS, last, false))
     }
 
     /// Output of one bearing: (force on the rotor, ε, α).
@@ -302,17 +358,20 @@ impl MachineSim for RigSim {
         self.make_consistent()
             .map_err(|reason| SimError::Discard { time: 0.0, reason })?;
         if self.settings.steady_start && self.p.speed > 0.0 {
-            let t_pre = PREROLL_REVOLUTIONS * 2.0 * std::f64::consts::PI / self.p.speed;
-            self.check_step(t_pre).map_err(|e| {
-                SimError::Input(format!(
-                    "the start's pre-roll of {PREROLL_REVOLUTIONS} revolutions: {e}"
-                ))
-            })?;
-            self.advance(t_pre)?;
+            let (revolutions, distance, periodic) = self.preroll()?;
             // keep the orbit, restart the clock; Θ continues (only its value mod 2π matters)
             notices.push(Notice {
-                warning: false,
-                text: format!("rig: {PREROLL_REVOLUTIONS} revolutions run before t0 to reach the periodic orbit"),
+                warning: !periodic,
+                text: if periodic {
+                    format!(
+                        "rig: {revolutions} revolutions run before t0 to reach the periodic orbit (a revolution changes the state by {distance:.1e} of the clearance)"
+                    )
+                } else {
+                    format!(
+                        "rig: after {revolutions} revolutions before t0 a revolution still changes the state by {distance:.1e} of the clearance (periodic: {:.0e}); starting from there",
+                        crate::limits::PREROLL_PERIODIC_TOLERANCE
+                    )
+                },
             });
         }
         self.int.state.t = t0;
