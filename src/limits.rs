@@ -51,7 +51,8 @@ pub const NEWTON_STAGNATION: f64 = 1e-7;
 /// Why 100 000: the slowest machine of the product costs ≈ 50 µs per sub-step (the flexible
 /// rim of the default machine, before the performance work), so one call stays within ≈ 5 s;
 /// at the default `solver.max_step` = 1 ms it admits communication steps of 100 s, far beyond
-/// any co-simulation step, and a pre-roll of 40 revolutions at 480 sub-steps each (19 200).
+/// any co-simulation step, and a pre-roll of 40 revolutions at 480 sub-steps each in one call
+/// (19 200: the rigid machine on tilting pads; the rig's pre-roll calls once a revolution).
 /// Without the bound, `fmi2DoStep(0, 1e6)` with no stop time ran 10⁹ sub-steps (≈ 4 h).
 pub const MAX_SUBSTEPS_PER_STEP: usize = 100_000;
 
