@@ -51,9 +51,36 @@ pub const NEWTON_STAGNATION: f64 = 1e-7;
 /// Why 100 000: the slowest machine of the product costs ≈ 50 µs per sub-step (the flexible
 /// rim of the default machine, before the performance work), so one call stays within ≈ 5 s;
 /// at the default `solver.max_step` = 1 ms it admits communication steps of 100 s, far beyond
-/// any co-simulation step, and a pre-roll of 40 revolutions at 480 sub-steps each (19 200).
+/// any co-simulation step, and a pre-roll of 40 revolutions at 480 sub-steps each in one call
+/// (19 200: the rigid machine on tilting pads; the rig's pre-roll calls once a revolution).
 /// Without the bound, `fmi2DoStep(0, 1e6)` with no stop time ran 10⁹ sub-steps (≈ 4 h).
 pub const MAX_SUBSTEPS_PER_STEP: usize = 100_000;
+
+/// Most revolutions of the Paper A rig's steady start (`init.steady_state`,
+/// [`crate::sim::rig`]): the pre-roll stops at the first revolution after which the state is
+/// periodic to [`PREROLL_PERIODIC_TOLERANCE`], else after this many.
+///
+/// Why 40: the former fixed pre-roll, which decayed the start transient of the preset far
+/// below round-off (measured: the state one revolution apart differs by 4.2, 8e-5, 8e-10
+/// and then ≈ 2e-12 of the clearance after revolutions 1, 2, 3, 4 at 1500 rpm, 4.2, 2e-4,
+/// 5e-9, 3e-12 at 2000 rpm: the film damps the start by ~1e-4 a revolution), so a rig that
+/// needs all 40 is ten times less damped than the preset. Each revolution is one call of
+/// `rig.steps_per_revolution` ≤ [`MAX_SUBSTEPS_PER_STEP`] sub-steps.
+pub const PREROLL_MAX_REVOLUTIONS: usize = 40;
+
+/// The rig's pre-roll ([`PREROLL_MAX_REVOLUTIONS`]) stops when the state after a revolution
+/// equals the state one revolution earlier to this tolerance, in units of the bearing
+/// clearance (positions; velocities over Ω, accelerations over Ω²:
+/// [`crate::sim::rig::periodic_distance`]), and the estimated distance to the periodic
+/// orbit, d·r/(1 − r) with r the ratio of the last two distances (a contraction's remaining
+/// sum), is below it too.
+///
+/// Why 1e-7: the remaining start transient is then below 1e-7 of the clearance (ε to 1e-7),
+/// two orders below the time discretisation's own error at the default 480 sub-steps a
+/// revolution (2e-5 of ε, `docs/models.md#rig-time-step`), and four orders above the round-off
+/// floor of the distance (≤ 1e-11 over 40 revolutions, the Newton tolerance
+/// [`NEWTON_RTOL`] on the accelerations), so that the test cannot chase round-off.
+pub const PREROLL_PERIODIC_TOLERANCE: f64 = 1e-7;
 
 // ---- user files ----
 //
