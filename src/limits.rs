@@ -19,10 +19,13 @@
 /// iterations, none is accepted by the stagnation clause of [`NEWTON_STAGNATION`].)
 pub const NEWTON_MAX_ITERATIONS: usize = 30;
 
-/// Relative tolerance of the Newton correction: per group of unknowns (the structural
+/// Relative tolerance of the Newton iteration: per group of unknowns (the structural
 /// accelerations, the rotor's acceleration Ω̇, the first-order rates), the largest
-/// correction must be below this fraction of the group's largest value (plus
-/// [`NEWTON_ATOL`]).
+/// correction — or, from the second iteration on, the error left in the unknowns as the
+/// contraction of the corrections predicts it (η_k|dx_k| with η_k = θ_k/(1 − θ_k),
+/// θ_k = |dx_k|/|dx_{k−1}| < 1 [HW96, §IV.8]) — must be below this fraction of the group's
+/// largest value (plus [`NEWTON_ATOL`]): either way a bound on the error of the accepted
+/// unknowns (`solver::stepper`, its module documentation).
 ///
 /// Why 1e-10: six orders above the double-precision round-off of a residual evaluated on
 /// well-scaled equations, four below any accuracy the integrator itself reaches

@@ -2,6 +2,7 @@
 //! first-order ODE with closed-form solutions, a coupled first/second-order system against its
 //! matrix exponential (measured orders), the spectral radius at infinity of both families,
 //! exact energy conservation at ρ∞ = 1, a nonlinear oscillator, and the stepper's contract:
+//! the convergence test's predicted-error clause against exact answers on a known contraction, the
 //! sub-step bound refused before any work, Discard with the last good time, the
 //! refactorisation policy's counts, bit-exact save/restore.
 
@@ -384,6 +385,96 @@ fn nonlinear_oscillator_converges_in_few_iterations_and_at_second_order() {
     eprintln!("Duffing: most Newton iterations per sub-step {it1}, order {order:.3}");
     assert!(it1 <= 6, "{it1} iterations");
     assert!(order > 1.8 && order < 2.2, "order {order}");
+}
+
+/// A machine whose tangent is `scale` times the true one: on a linear system each Newton
+/// correction is then θ = 1 − 1/scale times the previous one, exactly — the contraction the
+/// predicted-error clause of the convergence test models ([`stepper::predicted_converged`]).
+struct ScaledTangent {
+    sys: Linear,
+    scale: f64,
+}
+
+impl Dynamics for ScaledTangent {
+    fn residual(&mut self, p: &Point) -> Result<DVector<f64>, String> {
+        self.sys.residual(p)
+    }
+    fn factorise(&mut self, p: &Point, c: &Coefficients) -> Result<(), String> {
+        // the tangent is linear in the coefficients
+        let s = self.scale;
+        let c = Coefficients {
+            a: c.a * s,
+            v: c.v * s,
+            q: c.q * s,
+            yd: c.yd * s,
+            y: c.y * s,
+        };
+        self.sys.factorise(p, &c)
+    }
+    fn solve(&mut self, r: &DVector<f64>) -> Result<DVector<f64>, String> {
+        self.sys.solve(r)
+    }
+}
+
+#[test]
+fn the_predicted_error_clause_needs_a_contraction_and_stops_within_the_tolerance() {
+    // the clause on its own: no previous correction (the first iteration), no contraction
+    assert!(!stepper::predicted_converged(0.0, f64::INFINITY));
+    assert!(!stepper::predicted_converged(1e-3, 1e-3));
+    assert!(!stepper::predicted_converged(2.0, 1.0));
+    assert!(
+        !stepper::predicted_converged(1.5, 3.0),
+        "θ = ½: η‖dx‖ = 1.5 is beyond the tolerance"
+    );
+    assert!(stepper::predicted_converged(0.9, 3.0) && stepper::predicted_converged(2.0, 1e7));
+    // a linear oscillator q'' + 100 q = 0 on a tangent contracting by θ: the accepted
+    // acceleration against the exact one of the scheme (the true tangent: exact in one
+    // iteration, confirmed by the second), each sub-step from the same state
+    for theta in [0.01, 0.1, 0.3] {
+        let sys = Linear::new(m1(1.0), m1(0.0), m1(100.0));
+        let mut exact = ScaledTangent {
+            sys: sys.clone(),
+            scale: 1.0,
+        };
+        let mut slow = ScaledTangent {
+            sys,
+            scale: 1.0 / (1.0 - theta),
+        };
+        let mut s = State::zeros(1, 0);
+        s.x.q[0] = 1.0;
+        let mut se = Stepper::new(0.9, Refactorisation::default());
+        se.consistent_rates(&mut exact, &mut s).unwrap();
+        let mut ss = Stepper::new(0.9, Refactorisation::default());
+        let (mut taken, mut correction_test) = (0, 0);
+        let h = 1e-3;
+        for _ in 0..300 {
+            let a = se.substep(&mut exact, &s, h).unwrap();
+            let b = ss.substep(&mut slow, &s, h).unwrap();
+            let (a1, tol) = (a.x.a[0], limits::NEWTON_RTOL * a.x.a[0].abs() + limits::NEWTON_ATOL);
+            assert!(
+                (b.x.a[0] - a1).abs() <= tol,
+                "θ = {theta}: error {:.3e} beyond the tolerance {tol:.3e} after {} iterations",
+                (b.x.a[0] - a1).abs(),
+                ss.stats().last_iterations
+            );
+            taken += ss.stats().last_iterations;
+            // the correction test alone stops at the first k with |dx_k| ≤ tol, the
+            // corrections being dx_k = (a₀ − a₁)(1 − θ)θ^(k−1)
+            let mut d = (s.x.a[0] - a1).abs() * (1.0 - theta);
+            let mut k = 1;
+            while d > tol {
+                d *= theta;
+                k += 1;
+            }
+            correction_test += k;
+            s = a;
+        }
+        eprintln!("θ = {theta}: {taken} iterations in 300 sub-steps, the correction test alone {correction_test}");
+        assert!(
+            taken < correction_test,
+            "θ = {theta}: {taken} against {correction_test}"
+        );
+    }
 }
 
 #[test]

@@ -36,8 +36,30 @@
 //! c_ẏ = α_m′, c_y = α_f′γ′h; the rotor slot also moves Θ_f by c_q per unit of its
 //! acceleration). Each machine assembles and factorises it in its own structure (dense LU,
 //! bordered banded …); the stepper decides when ([`Refactorisation`]) and iterates
-//! x ← x − J⁻¹R(x) until the one convergence test ([`converged`]) passes, within
+//! x ← x − J⁻¹R(x) until the one convergence test passes, within
 //! [`limits::NEWTON_MAX_ITERATIONS`].
+//!
+//! # The convergence test
+//! Corrections are measured in the norm of the tolerance: ‖dx‖ = max over the groups of
+//! unknowns g (structure, rotor slot, first-order states, whose scales differ by orders) of
+//! max|dx_g| / (RTOL·max|x_g| + ATOL), with [`limits::NEWTON_RTOL`] and
+//! [`limits::NEWTON_ATOL`]. Iteration k is accepted when its correction is within the
+//! tolerance, ‖dx_k‖ ≤ 1 ([`converged`]), or — from the second iteration on — when the error
+//! it leaves, predicted from the observed contraction, is [HW96, §IV.8]:
+//!
+//! θ_k = ‖dx_k‖/‖dx_{k−1}‖ < 1,  η_k = θ_k/(1 − θ_k),  η_k‖dx_k‖ ≤ 1 ([`predicted_converged`]).
+//!
+//! If the corrections contract by θ_k from here on, the error of x_k is at most
+//! Σ_{j>k}‖dx_j‖ ≤ η_k‖dx_k‖: both tests bound the error of the accepted unknowns by the
+//! same tolerance; the first one only confirms it by one more iteration (after a quadratic
+//! step, θ_k‖dx_k‖ is far below it). A fresh tangent converges quadratically, so that θ_k
+//! overestimates the next contraction and the estimate errs on the safe side. A correction
+//! that does not contract (θ_k ≥ 1) leaves the first test, the stagnation clause
+//! ([`limits::NEWTON_STAGNATION`]) and the refactorisation policy as they were. The first
+//! iteration has no contraction of its own: it is accepted by the first test only (HW96 carry
+//! a θ over from the previous step; measured here, a carried rate is not safe: a sub-step
+//! accepted on it measures none, so the rate ages, and one taken on a fresh tangent
+//! understates the contraction of a kept one by orders).
 //!
 //! # Sub-steps and admissibility
 //! A communication step h is split into n = ⌈h/h_max⌉ equal sub-steps, refused before any
@@ -607,12 +629,12 @@ pub fn substeps(h: f64, max_step: f64) -> Result<(usize, f64), String> {
     Ok((n as usize, h / n))
 }
 
-/// The one convergence test of the Newton iteration, on the correction `dx` of the unknowns
-/// `x` (after the update), both of length n + m: each group — the second-order DOFs but the
-/// rotor slot, the rotor slot, the first-order states — passes when its largest correction is
-/// below [`limits::NEWTON_RTOL`] of its largest unknown plus [`limits::NEWTON_ATOL`]. The
-/// groups are measured apart because their scales differ by orders (a rotor's Ω̇ against
-/// the rim's accelerations).
+/// The first clause of the Newton iteration's convergence test (see the module's
+/// documentation), on the correction `dx` of the unknowns `x` (after the update), both of
+/// length n + m: each group — the second-order DOFs but the rotor slot, the rotor slot, the
+/// first-order states — passes when its largest correction is below [`limits::NEWTON_RTOL`]
+/// of its largest unknown plus [`limits::NEWTON_ATOL`]. The groups are measured apart because
+/// their scales differ by orders (a rotor's Ω̇ against the rim's accelerations).
 pub fn converged(dx: &DVector<f64>, x: &DVector<f64>, n: usize, slot: Option<usize>) -> bool {
     // largest correction and unknown per group: structure, rotor slot, first-order states
     let (dx, x) = (dx.as_slice(), x.as_slice());
@@ -628,6 +650,17 @@ pub fn converged(dx: &DVector<f64>, x: &DVector<f64>, n: usize, slot: Option<usi
         _ => pass(amax(dq), amax(xq)),
     };
     structure && pass(amax(&dx[n..]), amax(&x[n..]))
+}
+
+/// The second clause of the Newton iteration's convergence test [HW96, §IV.8]: with
+/// `correction` = ‖dx_k‖ and `previous` = ‖dx_{k−1}‖ in the norm of the tolerance (‖dx‖ ≤ 1
+/// is [`converged`]), the contraction θ = ‖dx_k‖/‖dx_{k−1}‖ predicts the error left in the
+/// unknowns, η‖dx_k‖ with η = θ/(1 − θ), and the iteration is converged when that is within
+/// the tolerance. False when the corrections do not contract (θ ≥ 1) or there is no
+/// previous correction (`previous` infinite: the first iteration).
+pub fn predicted_converged(correction: f64, previous: f64) -> bool {
+    let theta = correction / previous;
+    previous.is_finite() && theta < 1.0 && theta / (1.0 - theta) * correction <= 1.0
 }
 
 /// The largest correction and unknown of each group of [`converged`] (structure, rotor slot,
@@ -678,6 +711,13 @@ impl GroupMax {
     /// The largest unknown.
     fn unknown(&self) -> f64 {
         self.x[0].max(self.x[1]).max(self.x[2])
+    }
+
+    /// The correction in the norm of the tolerance: the largest over the groups of
+    /// correction / (NEWTON_RTOL · unknown + NEWTON_ATOL) (≤ 1: [`converged`]).
+    fn scaled(&self) -> f64 {
+        let tol = |i: usize| limits::NEWTON_RTOL * self.x[i] + limits::NEWTON_ATOL;
+        (0..3).fold(0.0f64, |m, i| m.max(self.d[i] / tol(i)))
     }
 
     /// The test of [`converged`] on these maxima.
@@ -923,6 +963,7 @@ impl Stepper {
         let mut factorise = self.policy.stale(&self.lin, h, sys.drift(&s.x.q, &s.x.v));
         let mut fresh = false;
         let mut last = f64::INFINITY;
+        let mut last_scaled = f64::INFINITY;
         let mut worst_ratio: f64 = 0.0;
         let mut done = false;
         let mut iterations = 0;
@@ -964,10 +1005,14 @@ impl Stepper {
             }
             let stagnates =
                 it > 1 && size > 0.5 * last && size <= limits::NEWTON_STAGNATION * xmax + 10.0 * limits::NEWTON_ATOL;
-            if groups.converged() || stagnates {
+            // the convergence test: the correction within the tolerance, or (from the second
+            // iteration on, on a contraction) the error it predicts
+            let scaled = groups.scaled();
+            if groups.converged() || predicted_converged(scaled, last_scaled) || stagnates {
                 done = true;
                 break;
             }
+            last_scaled = scaled;
             if it > 1 {
                 worst_ratio = worst_ratio.max(size / last);
             }
