@@ -50,10 +50,10 @@
 //! θ_k = ‖dx_k‖/‖dx_{k−1}‖ < 1,  η_k = θ_k/(1 − θ_k),  η_k‖dx_k‖ ≤ 1 ([`predicted_converged`]).
 //!
 //! If the corrections contract by θ_k from here on, the error of x_k is at most
-//! Σ_{j>k}‖dx_j‖ ≤ η_k‖dx_k‖: both tests bound the error of the accepted unknowns by the
-//! same tolerance; the first one only confirms it by one more iteration (after a quadratic
-//! step, θ_k‖dx_k‖ is far below it). A fresh tangent converges quadratically, so that θ_k
-//! overestimates the next contraction and the estimate errs on the safe side. A correction
+//! Σ_{j>k}‖dx_j‖ ≤ η_k‖dx_k‖: the second clause bounds the error of the accepted unknowns by
+//! the tolerance, as the first one does while θ_k ≤ ½ (η_k ≤ 1) — that one only confirms it
+//! by one more iteration. A fresh tangent converges quadratically, so that θ_k overestimates
+//! the next contraction and the estimate errs on the safe side. A correction
 //! that does not contract (θ_k ≥ 1) leaves the first test, the stagnation clause
 //! ([`limits::NEWTON_STAGNATION`]) and the refactorisation policy as they were. The first
 //! iteration has no contraction of its own: it is accepted by the first test only (HW96 carry
