@@ -255,3 +255,14 @@ pub const FLOQUET_MAX_DIMENSION: usize = 400;
 /// [`FLOQUET_MAX_DIMENSION`] the monodromy is then at most 801 · 20 000 = 1.6e7 sub-steps, the
 /// same order as 160 calls of [`MAX_SUBSTEPS_PER_STEP`].
 pub const FLOQUET_MAX_STEPS_PER_PERIOD: usize = 20_000;
+
+/// The flexible rim splits its geometric stiffness at the grid speed Ω_ref (exact there and
+/// at standstill) when f_grid is at least this [Hz], else at the 50 Hz speed, as at
+/// f_grid = 0.
+///
+/// Why 1 Hz: the split's difference quotient (K_g(Ω_ref) − K_g(0))/Ω_ref² loses digits as
+/// 1/Ω_ref²: at 1 Hz 2500 times more than at 50 Hz (≈ 3.4 of the 16), a still exact-enough
+/// operator, while the centrifugal terms at 1 Hz are 4e-4 of the rated ones, so either split
+/// is exact to that order; at a subnormal f_grid the quotient overflowed (a singular
+/// effective matrix, found by the FMI call-sequence property test with f_grid = 5e-324).
+pub const SPLIT_MIN_GRID_FREQUENCY: f64 = 1.0;

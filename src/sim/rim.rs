@@ -188,9 +188,12 @@ fn pole_pairs_of(poles: &usize) -> f64 {
     *poles as f64 / 2.0
 }
 
-/// Reference speed of the geometric split: the grid speed, or 50 Hz's at f_grid = 0.
+/// Reference speed of the geometric split ([`SpeedModel::new`]): the grid speed, or 50 Hz's
+/// when f_grid is below [`crate::limits::SPLIT_MIN_GRID_FREQUENCY`] (0 included: near standstill the
+/// split's difference quotient (K_g(Ω_ref) − K_g(0))/Ω_ref² would lose its digits, and at a
+/// subnormal f_grid Ω_ref² underflows to 0 and the quotient is not finite).
 fn reference_speed(p: &RimParams, f_grid: f64) -> f64 {
-    if f_grid > 0.0 {
+    if f_grid >= crate::limits::SPLIT_MIN_GRID_FREQUENCY {
         p.speed(f_grid)
     } else {
         p.speed(50.0)
