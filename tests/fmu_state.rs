@@ -149,7 +149,7 @@ fn a_state_of_an_older_format_is_refused_with_the_reason() {
     let old = state_bytes::frame(&guid().into_string().unwrap(), &b);
     assert_eq!(restore(&f, &old), FMI2_ERROR);
     let e = f.log.errors().pop().unwrap();
-    assert!(e.contains("format 3") && e.contains("format 8"), "{e}");
+    assert!(e.contains("format 3") && e.contains("format 9"), "{e}");
 }
 
 /// The experiment of issue 15: change one 8-byte word of a state anywhere after the frame's

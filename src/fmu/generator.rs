@@ -640,10 +640,14 @@ impl FmuModel for GeneratorModel {
 /// stepper's linearisation point in them) instead of the physical state T z: its state is the
 /// reduced one (`sim::rim::reduced`).
 ///
+/// 9: the reduced rim's basis is its Rayleigh–Ritz basis (`mechanics::rim::reduction`: the
+/// same span, the columns rotated so that the projected mass and reference stiffness are
+/// diagonal on the ring): its reduced coordinates z are on the new columns.
+///
 /// Changing what any section holds (e.g. a simulation saving more state) bumps this number;
 /// two branches that each bump it merge to one number above both, with both changes listed
 /// here. A new kind of data goes into a new section (a new tag in [`SECTIONS`]).
-const STATE_VERSION: u64 = 8;
+const STATE_VERSION: u64 = 9;
 
 const SECTION_VALUES: &[u8; 4] = b"VALS";
 const SECTION_MACHINE: &[u8; 4] = b"MACH";

@@ -22,7 +22,11 @@
 //!    radial magnetic preload, the shape loads F̂ₛ (real and imaginary parts), the pole torque
 //!    pattern, and unit radial and tangential pole-force patterns of wave numbers 0 and 1 (the
 //!    pull of an eccentric rotor); each orthogonalised against the columns before it
-//!    (M_rr-Gram–Schmidt, twice) and dropped when less than [`STATIC_DROP`] of it is left.
+//!    (M_rr-Gram–Schmidt, twice) and dropped when less than [`STATIC_DROP`] of it is left;
+//!
+//! then rotated to the Rayleigh–Ritz vectors of their span (the same span: the same reduced
+//! model), so that VᵀM_rrV = I and VᵀK_rrV = Λ: the projected mass and reference stiffness are
+//! diagonal on the ring but for their hub border, and [`ReducedOps`] multiplies them so.
 //!
 //! The reduced equations are the Galerkin projection Tᵀ R(T z) = 0 of the full residual
 //! (`sim::rim::reduced`): every law — the per-pole forces, the Maxwell law, the shape loads,
@@ -108,6 +112,50 @@ fn wave_number(phi: &[f64], nr: usize) -> usize {
         }
     }
     best.0
+}
+
+/// The Rayleigh–Ritz vectors of span V: V Y with (VᵀKV) Y = (VᵀMV) Y Λ, YᵀVᵀMVY = I, in
+/// ascending order of λ — the same span, now M-orthonormal and K-orthogonal to round-off, so
+/// that the projected mass and stiffness at the reference speed are the identity and a diagonal
+/// on the ring (their hub border aside; [`ReducedOps`] multiplies them so). The kept modes are
+/// Ritz vectors already (K-orthogonal to everything M-orthogonal to them) and stay first, their
+/// frequencies the Ritz values': a static correction is M-orthogonal to the kept modes, so its
+/// Rayleigh quotient is at least the first dropped eigenvalue. The corrections keep their load
+/// labels in their order (each Ritz vector past the modes mixes them).
+fn ritz(
+    v: DMatrix<f64>,
+    krr: &DMatrix<f64>,
+    mrr: &DMatrix<f64>,
+    mut columns: Vec<Column>,
+    nr: usize,
+) -> Result<(DMatrix<f64>, Vec<Column>), BasisError> {
+    let a = v.transpose() * (krr * &v);
+    let b = v.transpose() * (mrr * &v);
+    let (a, b) = ((&a + a.transpose()) * 0.5, (&b + b.transpose()) * 0.5);
+    let l = b.cholesky().ok_or(BasisError::Mass)?.l();
+    let li_a = l.solve_lower_triangular(&a).ok_or(BasisError::Mass)?;
+    let c = l.solve_lower_triangular(&li_a.transpose()).ok_or(BasisError::Mass)?;
+    let eig = ((&c + c.transpose()) * 0.5).symmetric_eigen();
+    let mut order: Vec<usize> = (0..c.nrows()).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let y = DMatrix::from_columns(&order.iter().map(|&i| eig.eigenvectors.column(i)).collect::<Vec<_>>());
+    let y = l.transpose().solve_upper_triangular(&y).ok_or(BasisError::Mass)?;
+    let w = v * y;
+    for (c, &i) in columns.iter_mut().zip(&order) {
+        if let Column::Mode { .. } = c {
+            let lam = eig.eigenvalues[i];
+            *c = Column::Mode {
+                frequency_hz: lam.signum() * lam.abs().sqrt() / (2.0 * std::f64::consts::PI),
+                wave_number: 0,
+            };
+        }
+    }
+    for (j, c) in columns.iter_mut().enumerate() {
+        if let Column::Mode { wave_number, .. } = c {
+            *wave_number = self::wave_number(w.column(j).as_slice(), nr);
+        }
+    }
+    Ok((w, columns))
 }
 
 impl RimBasis {
@@ -210,8 +258,8 @@ impl RimBasis {
                 columns.push(Column::Static { load: name });
             }
         }
-        let v = DMatrix::from_columns(&cols);
-        let mv = DMatrix::from_columns(&mcols);
+        let (v, columns) = ritz(DMatrix::from_columns(&cols), &krr, &mrr, columns, nr)?;
+        let mv = &mrr * &v;
         let vt = v.transpose();
         let mut basis = RimBasis {
             n,
@@ -364,10 +412,52 @@ impl RimBasis {
 /// this default and its fall with r: `tests/rim_reduced.rs`.
 pub const DEFAULT_MODES: usize = 14;
 
-/// y += A x for the column-major A (rows of y, columns of x): column by column, so that the
-/// inner loop is a contiguous axpy.
-#[inline]
-pub fn add_mul(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
+// The dense kernels of the reduced coordinates. Each is written once (`*_body`, inlined) and
+// compiled twice, for the baseline and with AVX enabled; the AVX instance is taken when the
+// processor has it. Every lane performs the same operations in the same order either way (no
+// fused multiply-add, no reassociation: Rust contracts neither), so the results are bit for bit
+// the same on every x86-64 processor — AVX only halves the instructions of the 4-wide sums.
+
+/// Whether the processor runs the AVX instances of the kernels (detected once by std).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn has_avx() -> bool {
+    std::arch::is_x86_feature_detected!("avx")
+}
+
+/// Defines `pub fn $name` dispatching to `$body` compiled for AVX or for the baseline.
+macro_rules! kernel {
+    ($(#[$doc:meta])* $name:ident, $avx:ident, $body:ident, ($($arg:ident: $ty:ty),*) $(-> $ret:ty)?) => {
+        $(#[$doc])*
+        #[inline]
+        pub fn $name($($arg: $ty),*) $(-> $ret)? {
+            #[cfg(target_arch = "x86_64")]
+            {
+                if has_avx() {
+                    // SAFETY: the processor supports AVX (checked just above); the function is
+                    // the portable kernel compiled with AVX enabled, no other requirement.
+                    return unsafe { $avx($($arg),*) };
+                }
+            }
+            $body($($arg),*)
+        }
+
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx")]
+        unsafe fn $avx($($arg: $ty),*) $(-> $ret)? {
+            $body($($arg),*)
+        }
+    };
+}
+
+kernel!(
+    /// y += A x for the column-major A (rows of y, columns of x): column by column, so that the
+    /// inner loop is a contiguous axpy.
+    add_mul, add_mul_avx, add_mul_body, (a: &DMatrix<f64>, x: &[f64], y: &mut [f64])
+);
+
+#[inline(always)]
+fn add_mul_body(a: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
     let r = a.nrows();
     if r == 0 {
         return;
@@ -400,29 +490,162 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     r
 }
 
-/// y = A x from the transpose `at` = Aᵀ (column i of `at` is row i of A, contiguous): one
-/// [`dot`] per row.
-#[inline]
-pub fn mul_to_t(at: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
-    let n = at.nrows();
-    if n == 0 {
-        y.fill(0.0);
-        return;
+/// A constant r × n matrix for its products with vectors: column-major with each column padded
+/// to a multiple of four rows (zeros), so that y = A x runs over blocks of 16, 8 and 4 rows whose
+/// sums stay in registers, one column (x_j broadcast) at a time. Row i's sum is
+/// Σ_j a_ij x_j in the order of j from 0.0, the same on every instance of the kernel.
+#[derive(Clone, Debug, Default)]
+pub struct Dense {
+    rows: usize,
+    padded: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+impl Dense {
+    pub fn new(a: &DMatrix<f64>) -> Self {
+        let (rows, cols) = a.shape();
+        let padded = rows.div_ceil(4) * 4;
+        let mut data = vec![0.0; padded * cols];
+        for j in 0..cols {
+            data[j * padded..j * padded + rows].copy_from_slice(a.column(j).as_slice());
+        }
+        Dense {
+            rows,
+            padded,
+            cols,
+            data,
+        }
     }
-    for (yi, row) in y.iter_mut().zip(at.as_slice().chunks_exact(n)) {
-        *yi = dot(row, x);
+
+    /// Shape r × n, zero (allocates only when it grows).
+    pub fn resize(&mut self, rows: usize, cols: usize) {
+        self.rows = rows;
+        self.cols = cols;
+        self.padded = rows.div_ceil(4) * 4;
+        self.data.clear();
+        self.data.resize(self.padded * cols, 0.0);
+    }
+
+    /// Column j's r entries.
+    pub fn column_mut(&mut self, j: usize) -> &mut [f64] {
+        let at = j * self.padded;
+        &mut self.data[at..at + self.rows]
+    }
+
+    pub fn shape(&self) -> (usize, usize) {
+        (self.rows, self.cols)
+    }
+
+    /// y = A x (`add`: y += A x); x of length n, y of length r.
+    #[inline]
+    pub fn mul(&self, x: &[f64], y: &mut [f64], add: bool) {
+        dense_mul(self, &x[..self.cols], &mut y[..self.rows], add);
+    }
+
+    /// y = A x and u = A w in one pass over A.
+    #[inline]
+    pub fn mul2(&self, x: &[f64], w: &[f64], y: &mut [f64], u: &mut [f64]) {
+        dense_mul2(
+            self,
+            &x[..self.cols],
+            &w[..self.cols],
+            &mut y[..self.rows],
+            &mut u[..self.rows],
+        );
     }
 }
 
-/// y += A x from the transpose `at` ([`mul_to_t`]).
-#[inline]
-pub fn add_mul_t(at: &DMatrix<f64>, x: &[f64], y: &mut [f64]) {
-    let n = at.nrows();
-    if n == 0 {
-        return;
+/// The sums of rows r0 … r0 + B of A x.
+#[inline(always)]
+fn block<const B: usize>(a: &Dense, r0: usize, x: &[f64]) -> [f64; B] {
+    let mut acc = [0.0; B];
+    for (col, &xj) in a.data.chunks_exact(a.padded).zip(x) {
+        let c: &[f64; B] = col[r0..r0 + B].try_into().expect("block");
+        for l in 0..B {
+            acc[l] += c[l] * xj;
+        }
     }
-    for (yi, row) in y.iter_mut().zip(at.as_slice().chunks_exact(n)) {
-        *yi += dot(row, x);
+    acc
+}
+
+/// The sums of rows r0 … r0 + B of A x and A w.
+#[inline(always)]
+fn block2<const B: usize>(a: &Dense, r0: usize, x: &[f64], w: &[f64]) -> ([f64; B], [f64; B]) {
+    let (mut acc, mut acw) = ([0.0; B], [0.0; B]);
+    for ((col, &xj), &wj) in a.data.chunks_exact(a.padded).zip(x).zip(w) {
+        let c: &[f64; B] = col[r0..r0 + B].try_into().expect("block");
+        for l in 0..B {
+            acc[l] += c[l] * xj;
+            acw[l] += c[l] * wj;
+        }
+    }
+    (acc, acw)
+}
+
+/// y[r0..] = (or +=) the block's sums (its rows below r).
+#[inline(always)]
+fn put<const B: usize>(y: &mut [f64], r0: usize, sums: &[f64; B], add: bool) {
+    match y.get_mut(r0..r0 + B) {
+        Some(dst) => {
+            let dst: &mut [f64; B] = dst.try_into().expect("block");
+            for l in 0..B {
+                dst[l] = if add { dst[l] + sums[l] } else { sums[l] };
+            }
+        }
+        None => {
+            for (yi, &s) in y.iter_mut().skip(r0).zip(sums) {
+                *yi = if add { *yi + s } else { s };
+            }
+        }
+    }
+}
+
+kernel!(
+    /// y = A x or y += A x of a [`Dense`].
+    dense_mul, dense_mul_avx, dense_mul_body, (a: &Dense, x: &[f64], y: &mut [f64], add: bool)
+);
+
+#[inline(always)]
+fn dense_mul_body(a: &Dense, x: &[f64], y: &mut [f64], add: bool) {
+    let mut r0 = 0;
+    while r0 + 16 <= a.padded {
+        put(y, r0, &block::<16>(a, r0, x), add);
+        r0 += 16;
+    }
+    if r0 + 8 <= a.padded {
+        put(y, r0, &block::<8>(a, r0, x), add);
+        r0 += 8;
+    }
+    if r0 + 4 <= a.padded {
+        put(y, r0, &block::<4>(a, r0, x), add);
+    }
+}
+
+kernel!(
+    /// y = A x and u = A w of a [`Dense`].
+    dense_mul2, dense_mul2_avx, dense_mul2_body, (a: &Dense, x: &[f64], w: &[f64], y: &mut [f64], u: &mut [f64])
+);
+
+#[inline(always)]
+fn dense_mul2_body(a: &Dense, x: &[f64], w: &[f64], y: &mut [f64], u: &mut [f64]) {
+    let mut r0 = 0;
+    while r0 + 16 <= a.padded {
+        let (s, t) = block2::<16>(a, r0, x, w);
+        put(y, r0, &s, false);
+        put(u, r0, &t, false);
+        r0 += 16;
+    }
+    if r0 + 8 <= a.padded {
+        let (s, t) = block2::<8>(a, r0, x, w);
+        put(y, r0, &s, false);
+        put(u, r0, &t, false);
+        r0 += 8;
+    }
+    if r0 + 4 <= a.padded {
+        let (s, t) = block2::<4>(a, r0, x, w);
+        put(y, r0, &s, false);
+        put(u, r0, &t, false);
     }
 }
 
@@ -485,14 +708,11 @@ pub struct ReducedOps {
     fmag1: DVector<f64>,
     harmonics: Vec<(i32, DVector<num_complex::Complex64>)>,
     harmonics1: Vec<(i32, DVector<num_complex::Complex64>)>,
-    /// [`RimBasis::faces`] (n_p × k) and [`RimBasis::loads`] (k × n_p).
+    /// [`RimBasis::faces`] (n_p × k; the loads are in `t`).
     faces: DMatrix<f64>,
-    loads: DMatrix<f64>,
     /// Σ_j w_j = face_sumᵀz and Σ_j Tᵀb_j.
     face_sum: DVector<f64>,
     load_sum: DVector<f64>,
-    /// P = Σ_j (Tᵀb_j)(Tᵀf_j)ᵀ: the load of pole forces proportional to the faces.
-    pf: DMatrix<f64>,
     /// The pole blocks of the tangent: rows Tᵀ(b_j + R_p e_ψ), columns Tᵀ(f_j + R_p e_ψ)
     /// (k × n_p each), and Σ_j rows_j colsᵀ_j.
     rows: DMatrix<f64>,
@@ -500,22 +720,86 @@ pub struct ReducedOps {
     rows_cols: DMatrix<f64>,
     /// w̄ = face_meanᵀz.
     pub face_mean: DVector<f64>,
-    /// The transposes of the operators multiplied by vectors (rows contiguous: [`mul_to_t`]).
-    t: Transposed,
+    /// The operators multiplied by vectors.
+    t: Products,
+    /// M and K_ref = K − Ω_ref²M̃ bordered-diagonal ([`Bordered`]; `None`: dense products of
+    /// M and K), and Ω_ref².
+    mk: Option<(Bordered, Bordered)>,
+    omega_ref2: f64,
 }
 
-/// The transposes of [`ReducedOps`]' matrices, for their products with vectors.
+/// Largest ring off-diagonal entry, relative to the largest entry, that [`Bordered`] drops: the
+/// projected mass and reference stiffness on the Ritz basis are diagonal on the ring to
+/// round-off ([`ritz`]); larger entries (a stiffness whose ring block is not symmetric, or a
+/// basis not built by [`RimBasis::new`]) keep the dense products.
+pub const BORDERED_ROUNDOFF: f64 = 1e-12;
+
+/// A k × k matrix diagonal on the ring (indices ≥ 3) but for its hub border, the first three
+/// rows and columns: A = D + rows 0..3 + columns 0..3 (of [`RimBasis`]'s hub coordinates).
 #[derive(Clone, Debug)]
-struct Transposed {
-    m: DMatrix<f64>,
-    c: DMatrix<f64>,
-    k: DMatrix<f64>,
-    g: DMatrix<f64>,
-    mc: DMatrix<f64>,
-    kmag1: DMatrix<f64>,
-    pf: DMatrix<f64>,
-    faces: DMatrix<f64>,
-    loads: DMatrix<f64>,
+struct Bordered {
+    /// A_ii (i ≥ 3; the first three unused).
+    diag: Vec<f64>,
+    /// Row a < 3 of A at a·k (contiguous).
+    rows: Vec<f64>,
+    /// A_ia, a < 3, of ring row i at 3(i − 3).
+    cols: Vec<f64>,
+}
+
+impl Bordered {
+    /// The bordered form of `a` when its ring block is diagonal to [`BORDERED_ROUNDOFF`].
+    fn of(a: &DMatrix<f64>) -> Option<Self> {
+        let k = a.nrows();
+        let scale = a.amax();
+        for j in 3..k {
+            for i in 3..k {
+                if i != j && a[(i, j)].abs() > BORDERED_ROUNDOFF * scale {
+                    return None;
+                }
+            }
+        }
+        Some(Bordered {
+            diag: (0..k).map(|i| a[(i, i)]).collect(),
+            rows: (0..3).flat_map(|r| (0..k).map(move |c| a[(r, c)])).collect(),
+            cols: (3..k).flat_map(|i| (0..3).map(move |c| a[(i, c)])).collect(),
+        })
+    }
+
+    /// y = A x (`add`: y += A x).
+    #[inline]
+    fn mul(&self, x: &[f64], y: &mut [f64], add: bool) {
+        let k = self.diag.len();
+        for a in 0..3 {
+            let v = dot(&self.rows[a * k..(a + 1) * k], x);
+            y[a] = if add { y[a] + v } else { v };
+        }
+        let (h, ring) = (&x[..3], &x[3..k]);
+        for ((yi, (&d, &xi)), c) in y[3..k]
+            .iter_mut()
+            .zip(self.diag[3..].iter().zip(ring))
+            .zip(self.cols.chunks_exact(3))
+        {
+            let v = d * xi + (c[0] * h[0] + c[1] * h[1] + c[2] * h[2]);
+            *yi = if add { *yi + v } else { v };
+        }
+    }
+}
+
+/// [`ReducedOps`]' matrices for their products with vectors ([`Dense`]); `pf` is
+/// P = Σ_j (Tᵀb_j)(Tᵀf_j)ᵀ, the load of pole forces proportional to the faces; `loads` the
+/// [`RimBasis::loads`] and `loads_tr` their transpose (the pole velocities b_jᵀTż).
+#[derive(Clone, Debug)]
+struct Products {
+    m: Dense,
+    c: Dense,
+    k: Dense,
+    g: Dense,
+    mc: Dense,
+    kmag1: Dense,
+    pf: Dense,
+    faces: Dense,
+    loads: Dense,
+    loads_tr: Dense,
 }
 
 impl ReducedOps {
@@ -549,14 +833,38 @@ impl ReducedOps {
         rows.row_mut(SLOT).add_scalar_mut(rp);
         let mut cols = faces.transpose();
         cols.row_mut(SLOT).add_scalar_mut(rp);
-        let mut ops = ReducedOps {
+        let (m, c, kk, g, mc, kmag1) = (
+            project(&speed.m),
+            project(&speed.c_struct),
+            project(&speed.k),
+            project(&speed.gyro),
+            project(&speed.m_cent),
+            project(&speed.k_mag1),
+        );
+        let pf = &loads * &faces;
+        let w2 = speed.omega_ref * speed.omega_ref;
+        let t = Products {
+            m: Dense::new(&m),
+            c: Dense::new(&c),
+            k: Dense::new(&kk),
+            g: Dense::new(&g),
+            mc: Dense::new(&mc),
+            kmag1: Dense::new(&kmag1),
+            pf: Dense::new(&pf),
+            faces: Dense::new(&faces),
+            loads: Dense::new(&loads),
+            loads_tr: Dense::new(&loads.transpose()),
+        };
+        let ops = ReducedOps {
             of: (speed.excitation, speed.omega_ref),
-            m: project(&speed.m),
-            c: project(&speed.c_struct),
-            k: project(&speed.k),
-            g: project(&speed.gyro),
-            mc: project(&speed.m_cent),
-            kmag1: project(&speed.k_mag1),
+            mk: Bordered::of(&m).zip(Bordered::of(&(&kk - &mc * w2))),
+            omega_ref2: w2,
+            m,
+            c,
+            k: kk,
+            g,
+            mc,
+            kmag1,
             e0: vec(&speed.e0),
             fc: vec(&speed.f_c),
             fmag: vec(&speed.f_mag),
@@ -565,35 +873,12 @@ impl ReducedOps {
             harmonics1: speed.harmonics1.iter().map(|(s, f)| (*s, cvec(f))).collect(),
             face_sum: faces.row_sum().transpose(),
             load_sum: loads.column_sum(),
-            pf: &loads * &faces,
             rows_cols: &rows * cols.transpose(),
             rows,
             cols,
             faces,
-            loads,
             face_mean: basis.face_mean.clone(),
-            t: Transposed {
-                m: DMatrix::zeros(0, 0),
-                c: DMatrix::zeros(0, 0),
-                k: DMatrix::zeros(0, 0),
-                g: DMatrix::zeros(0, 0),
-                mc: DMatrix::zeros(0, 0),
-                kmag1: DMatrix::zeros(0, 0),
-                pf: DMatrix::zeros(0, 0),
-                faces: DMatrix::zeros(0, 0),
-                loads: DMatrix::zeros(0, 0),
-            },
-        };
-        ops.t = Transposed {
-            m: ops.m.transpose(),
-            c: ops.c.transpose(),
-            k: ops.k.transpose(),
-            g: ops.g.transpose(),
-            mc: ops.mc.transpose(),
-            kmag1: ops.kmag1.transpose(),
-            pf: ops.pf.transpose(),
-            faces: ops.faces.transpose(),
-            loads: ops.loads.transpose(),
+            t,
         };
         ops
     }
@@ -639,17 +924,28 @@ impl ReducedOps {
         let r = &mut r[..k];
         let omega = d.omega_s + zd[SLOT];
         let domega = zdd[SLOT];
-        mul_to_t(&self.t.g, z, &mut w.gu);
-        mul_to_t(&self.t.mc, z, &mut w.mq);
-        mul_to_t(&self.t.m, zdd, r);
-        add_mul_t(&self.t.c, zd, r);
-        add_mul_t(&self.t.k, z, r);
-        mul_to_t(&self.t.g, zd, &mut w.t);
+        self.t.g.mul2(z, zd, &mut w.gu, &mut w.t);
+        self.t.mc.mul(z, &mut w.mq, false);
         let (w2, o2) = (2.0 * omega, omega * omega);
+        // K z − Ω²(f_c + M̃z) = K_ref z + (Ω_ref² − Ω²) M̃z − Ω² f_c on the bordered forms
+        let dm = match &self.mk {
+            Some((m, kref)) => {
+                m.mul(zdd, r, false);
+                self.t.c.mul(zd, r, true);
+                kref.mul(z, r, true);
+                self.omega_ref2 - o2
+            }
+            None => {
+                self.t.m.mul(zdd, r, false);
+                self.t.c.mul(zd, r, true);
+                self.t.k.mul(z, r, true);
+                -o2
+            }
+        };
         for i in 0..k {
             w.e_gu[i] = self.e0[i] + w.gu[i];
             w.fc_mq[i] = self.fc[i] + w.mq[i];
-            r[i] += w.e_gu[i] * domega + w.t[i] * w2 - w.fc_mq[i] * o2 - self.fmag[i];
+            r[i] += w.e_gu[i] * domega + w.t[i] * w2 + w.mq[i] * dm - self.fc[i] * o2 - self.fmag[i];
         }
         let c = speed.bearing_c;
         let (x, y, xd, yd) = (z[dof::XI], z[dof::ETA], zd[dof::XI], zd[dof::ETA]);
@@ -670,7 +966,7 @@ impl ReducedOps {
                 Some(e) => {
                     // F_t,j = −(a + b(w_j − w̄))/R_p: the load −(a/R_p)Σb_j − (b/R_p)(Pz − w̄Σb_j)
                     let (a, b) = (e.torque / np as f64, e.stiffness / rp);
-                    mul_to_t(&self.t.pf, z, &mut w.t);
+                    self.t.pf.mul(z, &mut w.t, false);
                     for i in 0..k {
                         r[i] += (a * self.load_sum[i] + b * (w.t[i] - e.w_mean * self.load_sum[i])) / rp;
                     }
@@ -678,8 +974,7 @@ impl ReducedOps {
                     tau -= np as f64 * a + b * (sum_w - np as f64 * e.w_mean);
                 }
                 None => {
-                    mul_to_t(&self.t.faces, z, &mut w.w);
-                    mul_to_t(&self.t.faces, zd, &mut w.wd);
+                    self.t.faces.mul2(z, zd, &mut w.w, &mut w.wd);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
                     let mut sum = 0.0;
                     for j in 0..np {
@@ -687,7 +982,7 @@ impl ReducedOps {
                         w.f[j] = -f;
                         sum += f;
                     }
-                    add_mul_t(&self.t.loads, &w.f, r);
+                    self.t.loads.mul(&w.f, r, true);
                     tau += rp * sum;
                 }
             }
@@ -695,7 +990,7 @@ impl ReducedOps {
         let j = speed.j0 + 2.0 * dot(self.fc.as_slice(), z) + dot(z, &w.mq);
         r[SLOT] = j * domega + dot(&w.e_gu, zdd) + 2.0 * omega * dot(&w.fc_mq, zd) - tau;
         if let Some(ds) = speed.pull_change(d) {
-            mul_to_t(&self.t.kmag1, z, &mut w.t);
+            self.t.kmag1.mul(z, &mut w.t, false);
             for i in 0..k {
                 w.t[i] -= self.fmag1[i];
             }
@@ -736,8 +1031,8 @@ impl ReducedOps {
         w.size(k, np);
         let omega = d.omega_s + zd[SLOT];
         let a_s = zdd[SLOT];
-        mul_to_t(&self.t.g, z, &mut w.gu);
-        mul_to_t(&self.t.mc, z, &mut w.mq);
+        self.t.g.mul(z, &mut w.gu, false);
+        self.t.mc.mul(z, &mut w.mq, false);
         for i in 0..k {
             w.e_gu[i] = self.e0[i] + w.gu[i];
             w.fc_mq[i] = self.fc[i] + w.mq[i];
@@ -795,7 +1090,7 @@ impl ReducedOps {
                     }
                 }
                 None => {
-                    mul_to_t(&self.t.faces, z, &mut w.w);
+                    self.t.faces.mul(z, &mut w.w, false);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
                     let damper = cv * speed.pole_law.damping / (rp * rp);
                     let (rows, cols) = (self.rows.as_slice(), self.cols.as_slice());
@@ -821,7 +1116,7 @@ impl ReducedOps {
                 }
             }
             if pl.d_psi != 0.0 {
-                mul_to_t(&self.t.kmag1, z, &mut w.t);
+                self.t.kmag1.mul(z, &mut w.t, false);
                 for i in 0..k {
                     j[(i, SLOT)] += cq * (w.t[i] - self.fmag1[i]) * pl.d_psi;
                 }
@@ -847,7 +1142,7 @@ impl ReducedOps {
         let omega = d.omega_s + zd[SLOT];
         w.fs.copy_from_slice(&zd[..k]);
         w.fs[SLOT] = 0.0;
-        mul_to_t(&self.t.c, &w.fs, &mut w.t);
+        self.t.c.mul(&w.fs, &mut w.t, false);
         let (x, y) = (z[dof::XI], z[dof::ETA]);
         let (ax, ay) = (zd[dof::XI] - omega * y, zd[dof::ETA] + omega * x);
         let dissipated = dot(&w.fs, &w.t) + speed.bearing_c * (ax * ax + ay * ay);
@@ -858,21 +1153,20 @@ impl ReducedOps {
                 Some(e) => {
                     // Σ F_j ℓ_j with F_j = −(a + b(w_j − w̄))/R_p, ℓ = loadsᵀż, Σ w_jℓ_j = żᵀPz
                     let (a, b) = (e.torque / np as f64, e.stiffness / rp);
-                    mul_to_t(&self.t.pf, z, &mut w.t);
+                    self.t.pf.mul(z, &mut w.t, false);
                     let (sl, swl) = (dot(self.load_sum.as_slice(), zd), dot(&w.t, zd));
                     let sum_w = dot(self.face_sum.as_slice(), z);
                     sum_f = -(np as f64 * a + b * (sum_w - np as f64 * e.w_mean)) / rp;
                     deformation = -(a * sl + b * (swl - e.w_mean * sl)) / rp;
                 }
                 None => {
-                    mul_to_t(&self.t.faces, z, &mut w.w);
-                    mul_to_t(&self.t.faces, zd, &mut w.wd);
+                    self.t.faces.mul2(z, zd, &mut w.w, &mut w.wd);
                     let psi = crate::mechanics::electromech::wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
+                    self.t.loads_tr.mul(zd, &mut w.f, false);
                     for jj in 0..np {
                         let f = -speed.pole_law.torque(psi + w.w[jj] / rp, zd[SLOT] + w.wd[jj] / rp) / rp;
-                        let l = dot(&self.loads.as_slice()[jj * k..(jj + 1) * k], zd);
                         sum_f += f;
-                        deformation += f * l;
+                        deformation += f * w.f[jj];
                     }
                 }
             }
@@ -899,7 +1193,7 @@ impl ReducedOps {
             let e = num_complex::Complex64::from_polar(1.0, *s as f64 * theta);
             fs += (0..k).map(|i| (fh[i] * e).re * w.fs[i]).sum::<f64>();
         }
-        mul_to_t(&self.t.kmag1, &w.fs, &mut w.t);
+        self.t.kmag1.mul(&w.fs, &mut w.t, false);
         0.5 * dot(&w.fs, &w.t) - dot(self.fmag1.as_slice(), &w.fs) - fs
     }
 }

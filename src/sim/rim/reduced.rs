@@ -33,7 +33,7 @@
 //! restricted to span T, energy and all.
 
 use super::*;
-use crate::mechanics::rim::reduction::{add_mul, dot, OpsWork, ReducedOps, RimBasis};
+use crate::mechanics::rim::reduction::{add_mul, dot, Dense, OpsWork, ReducedOps, RimBasis};
 use nalgebra::DMatrix;
 use std::borrow::Cow;
 use std::sync::Arc;
@@ -72,8 +72,12 @@ pub(crate) struct Reduction {
     /// The factorised bordered tangent (column-major, `dim` × `dim`, 0: none), its pivots,
     /// the right-hand side of a solve.
     lu: Vec<f64>,
-    /// The factorisation row by row (its transpose), for the solves.
+    /// The factorisation row by row (its transpose), for the solves of the inverse.
     lu_rows: Vec<f64>,
+    /// The leading n × n block of the inverse of the factorised tangent (n the unknowns of the
+    /// stepper, the border's extra unknowns beyond: their right-hand sides are zero): a solve
+    /// is one product with it.
+    inv: Dense,
     piv: Vec<usize>,
     dim: usize,
     rhs: Vec<f64>,
@@ -105,6 +109,7 @@ impl Reduction {
             jm: DMatrix::zeros(k, k),
             lu: Vec::new(),
             lu_rows: Vec::new(),
+            inv: Dense::default(),
             piv: Vec::new(),
             dim: 0,
             rhs: Vec::new(),
@@ -604,6 +609,18 @@ impl Dynamics for Reduced<'_> {
         lu_in_place(&mut red.lu, nn, &mut red.piv, PIVOT_TOLERANCE * scale)
             .map_err(|(i, u)| format!("reduced effective matrix: singular (pivot {u:e} at row {i})"))?;
         transpose_into(&red.lu, nn, &mut red.lu_rows);
+        // the inverse's leading block column by column: the tangent is kept across many
+        // solves (usually across communication steps), a product with it is cheaper than the
+        // two triangular solves
+        let n = p.q.len() + p.y.len();
+        red.inv.resize(n, n);
+        for j in 0..n {
+            let b = &mut red.rhs[..nn];
+            b.fill(0.0);
+            b[j] = 1.0;
+            lu_solve(&red.lu_rows, nn, &red.piv, b);
+            red.inv.column_mut(j).copy_from_slice(&b[..n]);
+        }
         red.dim = nn;
         Ok(())
     }
@@ -621,9 +638,10 @@ impl Dynamics for Reduced<'_> {
             return Err("no factorised tangent".into());
         }
         let n = r.len();
-        red.rhs[..n].copy_from_slice(r.as_slice());
-        red.rhs[n..nn].fill(0.0);
-        lu_solve(&red.lu_rows, nn, &red.piv, &mut red.rhs[..nn]);
+        if red.inv.shape() != (n, n) {
+            return Err("reduced tangent: right-hand side of another size".into());
+        }
+        red.inv.mul(r.as_slice(), &mut red.rhs[..n], false);
         r.as_mut_slice().copy_from_slice(&red.rhs[..n]);
         Ok(())
     }
