@@ -427,10 +427,10 @@ fn has_avx() -> bool {
 
 /// Defines `pub fn $name` dispatching to `$body` compiled for AVX or for the baseline.
 macro_rules! kernel {
-    ($(#[$doc:meta])* $name:ident, $avx:ident, $body:ident, ($($arg:ident: $ty:ty),*) $(-> $ret:ty)?) => {
+    ($(#[$doc:meta])* $vis:vis $name:ident, $avx:ident, $body:ident, ($($arg:ident: $ty:ty),*) $(-> $ret:ty)?) => {
         $(#[$doc])*
         #[inline]
-        pub fn $name($($arg: $ty),*) $(-> $ret)? {
+        $vis fn $name($($arg: $ty),*) $(-> $ret)? {
             #[cfg(target_arch = "x86_64")]
             {
                 if has_avx() {
@@ -453,7 +453,7 @@ macro_rules! kernel {
 kernel!(
     /// y += A x for the column-major A (rows of y, columns of x): column by column, so that the
     /// inner loop is a contiguous axpy.
-    add_mul, add_mul_avx, add_mul_body, (a: &DMatrix<f64>, x: &[f64], y: &mut [f64])
+    pub add_mul, add_mul_avx, add_mul_body, (a: &DMatrix<f64>, x: &[f64], y: &mut [f64])
 );
 
 #[inline(always)]
@@ -608,6 +608,19 @@ kernel!(
 
 #[inline(always)]
 fn dense_mul_body(a: &Dense, x: &[f64], y: &mut [f64], add: bool) {
+    // up to 48 rows in one pass over the columns (the sums of every row in registers)
+    macro_rules! whole {
+        ($($b:literal)*) => {
+            match a.padded {
+                $($b => {
+                    put(y, 0, &block::<$b>(a, 0, x), add);
+                    return;
+                })*
+                _ => {}
+            }
+        };
+    }
+    whole!(4 8 12 16 20 24 28 32 36 40 44 48);
     let mut r0 = 0;
     while r0 + 16 <= a.padded {
         put(y, r0, &block::<16>(a, r0, x), add);
@@ -738,12 +751,12 @@ pub const BORDERED_ROUNDOFF: f64 = 1e-12;
 /// rows and columns: A = D + rows 0..3 + columns 0..3 (of [`RimBasis`]'s hub coordinates).
 #[derive(Clone, Debug)]
 struct Bordered {
-    /// A_ii (i ≥ 3; the first three unused).
+    /// A_ii of the ring rows i ≥ 3 (at i − 3).
     diag: Vec<f64>,
     /// Row a < 3 of A at a·k (contiguous).
     rows: Vec<f64>,
-    /// A_ia, a < 3, of ring row i at 3(i − 3).
-    cols: Vec<f64>,
+    /// Column a < 3 of A on the ring rows (at i − 3).
+    cols: [Vec<f64>; 3],
 }
 
 impl Bordered {
@@ -759,29 +772,37 @@ impl Bordered {
             }
         }
         Some(Bordered {
-            diag: (0..k).map(|i| a[(i, i)]).collect(),
+            diag: (3..k).map(|i| a[(i, i)]).collect(),
             rows: (0..3).flat_map(|r| (0..k).map(move |c| a[(r, c)])).collect(),
-            cols: (3..k).flat_map(|i| (0..3).map(move |c| a[(i, c)])).collect(),
+            cols: [0, 1, 2].map(|c| (3..k).map(|i| a[(i, c)]).collect()),
         })
     }
+}
 
-    /// y = A x (`add`: y += A x).
-    #[inline]
-    fn mul(&self, x: &[f64], y: &mut [f64], add: bool) {
-        let k = self.diag.len();
-        for a in 0..3 {
-            let v = dot(&self.rows[a * k..(a + 1) * k], x);
-            y[a] = if add { y[a] + v } else { v };
-        }
-        let (h, ring) = (&x[..3], &x[3..k]);
-        for ((yi, (&d, &xi)), c) in y[3..k]
-            .iter_mut()
-            .zip(self.diag[3..].iter().zip(ring))
-            .zip(self.cols.chunks_exact(3))
-        {
-            let v = d * xi + (c[0] * h[0] + c[1] * h[1] + c[2] * h[2]);
-            *yi = if add { *yi + v } else { v };
-        }
+kernel!(
+    /// y = M a + K x of two [`Bordered`] matrices of one size, in one pass.
+    bordered_pair, bordered_pair_avx, bordered_pair_body, (m: &Bordered, kk: &Bordered, a: &[f64], x: &[f64], y: &mut [f64])
+);
+
+#[inline(always)]
+fn bordered_pair_body(m: &Bordered, kk: &Bordered, a: &[f64], x: &[f64], y: &mut [f64]) {
+    let nr = m.diag.len();
+    let k = nr + 3;
+    let (a, x, y) = (&a[..k], &x[..k], &mut y[..k]);
+    for r in 0..3 {
+        y[r] = dot(&m.rows[r * k..(r + 1) * k], a) + dot(&kk.rows[r * k..(r + 1) * k], x);
+    }
+    let (ah, ar) = a.split_at(3);
+    let (xh, xr) = x.split_at(3);
+    let yr = &mut y[3..];
+    let (dm, dk) = (&m.diag[..nr], &kk.diag[..nr]);
+    let [m0, m1, m2] = &m.cols;
+    let [k0, k1, k2] = &kk.cols;
+    let (m0, m1, m2, k0, k1, k2) = (&m0[..nr], &m1[..nr], &m2[..nr], &k0[..nr], &k1[..nr], &k2[..nr]);
+    let (ar, xr, yr) = (&ar[..nr], &xr[..nr], &mut yr[..nr]);
+    for i in 0..nr {
+        yr[i] = (dm[i] * ar[i] + dk[i] * xr[i])
+            + ((m0[i] * ah[0] + m1[i] * ah[1] + m2[i] * ah[2]) + (k0[i] * xh[0] + k1[i] * xh[1] + k2[i] * xh[2]));
     }
 }
 
@@ -930,9 +951,8 @@ impl ReducedOps {
         // K z − Ω²(f_c + M̃z) = K_ref z + (Ω_ref² − Ω²) M̃z − Ω² f_c on the bordered forms
         let dm = match &self.mk {
             Some((m, kref)) => {
-                m.mul(zdd, r, false);
+                bordered_pair(m, kref, zdd, z, r);
                 self.t.c.mul(zd, r, true);
-                kref.mul(z, r, true);
                 self.omega_ref2 - o2
             }
             None => {
