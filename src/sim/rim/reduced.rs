@@ -9,7 +9,8 @@
 //! its tangent the projection of the full tangent, J_red = Tᵀ J T on the mechanical block,
 //! Tᵀ B and C T on the electrical border (a dense LU of 3 + r_V + 3 + 1 unknowns, factorised in
 //! buffers kept by the simulation and kept across steps by the stepper's policy like the full
-//! model's).
+//! model's; a solve is the product with the leading block of its inverse, formed from the LU at
+//! the factorisation).
 //!
 //! # The state
 //! The simulation's state is the reduced one: `RimSim::int.state` holds (t, Θ, z, ż, z̈, y, ẏ)
