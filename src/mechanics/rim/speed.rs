@@ -77,6 +77,7 @@
 
 use super::pole::polar_basis;
 use super::{dof, magnetic, RimError, RimModel, RimParams};
+use crate::limits;
 use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::solver::bordered_banded::{BorderedLu, RingArrow, SingularError};
 use crate::solver::ring_kernel::{PackedRing, RingOut, RingVec, SparseRing};
@@ -1035,7 +1036,7 @@ impl SpeedModel {
         let omega = d.omega_s + v[SLOT];
         let scale = self.f_c.norm() * omega * omega + self.f_mag.norm() + d.t_hyd.abs() + 1.0;
         let mut last = f64::INFINITY;
-        for _ in 0..30 {
+        for it in 0..30 {
             let mut r = self.residual(&q, v, a, 0.0, d, false);
             for &i in pins {
                 r[i] = 0.0;
@@ -1043,8 +1044,15 @@ impl SpeedModel {
             let k = self.effective(&q, v, a, d, [0.0, 0.0, 1.0]);
             let dx = BorderedLu::with_pins(&k, pins)?.solve(&r);
             q -= &dx;
-            last = dx.norm();
-            if r.norm() <= 1e-13 * scale || last <= 1e-15 * (q.norm() + 1e-12) {
+            let size = dx.norm();
+            // the round-off floor: with the exact tangent the corrections contract at least
+            // quadratically until the residual is round-off, whose floor grows with the DOFs
+            // and the stiffness of the ring (≈ 1e-13 of the loads at 260 poles of one element
+            // each); a correction that shrank by less than half and is already a round-off
+            // fraction of the state is that floor ([`limits::NEWTON_STAGNATION`])
+            let stagnates = it > 0 && size > 0.5 * last && size <= limits::NEWTON_STAGNATION * q.norm();
+            last = size;
+            if r.norm() <= 1e-13 * scale || last <= 1e-15 * (q.norm() + 1e-12) || stagnates {
                 return Ok(q);
             }
         }
