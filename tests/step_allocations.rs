@@ -2,8 +2,8 @@
 //! that counts the allocations of the calling thread. The rigid machines (on linear bearings
 //! with the salient-pole model's states, and on tilting pads), the Paper A rig and the
 //! flexible rim (the default machine with the salient-pole model, `paper_b`, full and reduced,
-//! and on tilting pads, whose film's state force goes into a work vector) run on fixed-size
-//! kernels, work buffers and the stepper's buffers: a step allocates nothing.
+//! with the Maxwell law, and on tilting pads, whose film's state force goes into a work vector)
+//! run on fixed-size kernels, work buffers and the stepper's buffers: a step allocates nothing.
 
 use hydrogenerator::machine::Machine;
 use hydrogenerator::sim::{self, Inputs, MachineSim};
@@ -82,6 +82,8 @@ fn a_step_of_the_rigid_machines_the_rig_and_the_flexible_rim_allocates_nothing()
             &[("bearing.model", 1.0), ("magnetic.k_m", 0.0), ("rotor.mass", 2000.0)][..],
         ),
         ("prototype", &[][..]),
+        // the full rim with the Maxwell law: its state force pole by pole into a work vector
+        ("prototype", &[("magnetic.model", 1.0)][..]),
         ("paper_b", &[][..]),
         // the reduced rim (rim.reduction = modal): its projected operators, pole rows and
         // dense tangent in buffers kept by the simulation, the Maxwell law through the pole rows

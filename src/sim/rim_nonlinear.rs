@@ -360,17 +360,23 @@ impl RimNonlinear {
         }
         if let Some(mx) = p.maxwell.as_ref().filter(|_| maxwell) {
             let e2 = excitation * excitation;
-            for (j, [gap, g1, g2]) in magnetic::gaps_with_slopes(p, q.as_slice(), theta)
-                .into_iter()
-                .enumerate()
-            {
-                let (f, df) = mx.pole_force(gap, excitation).map_err(|_| {
+            // pole by pole without a vector of the gaps (a step allocates nothing); the first
+            // closed gap stops the poles after it
+            let mut closed = None;
+            let qs = q.as_slice();
+            let hub_q = [qs[dof::XI], qs[dof::ETA]];
+            magnetic::gaps_with_slopes_of(p, hub_q, |j| qs[dof::u(p.pole_node(j))], theta, |j, [gap, g1, g2]| {
+                if closed.is_some() {
+                    return;
+                }
+                let Ok((f, df)) = mx.pole_force(gap, excitation) else {
                     let alpha = (magnetic::pole_angle(p, j) + theta).rem_euclid(2.0 * std::f64::consts::PI);
-                    format!(
+                    closed = Some(format!(
                         "rotor-stator contact: air gap {gap:.4e} m at pole {} (stator angle {alpha:.4} rad)",
                         j + 1
-                    )
-                })?;
+                    ));
+                    return;
+                };
                 let rj = f - e2 * (p.mag_k_radial * gap + p.mag_preload);
                 let sj = df - e2 * p.mag_k_radial;
                 let (er, _) = polar_basis(magnetic::pole_angle(p, j));
@@ -395,6 +401,9 @@ impl RimNonlinear {
                         a.add(slot, slot, cq * (sj * g1 * g1 + rj * g2));
                     }
                 }
+            });
+            if let Some(e) = closed {
+                return Err(e);
             }
         }
         Ok(())
