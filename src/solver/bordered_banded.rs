@@ -15,7 +15,8 @@
 //! A₁₁ = L U (band LU, no pivoting), Y = A₁₁⁻¹ A₁₂ (6 band solves), S = A₂₂ − A₂₁ Y (6×6, LU
 //! with partial pivoting); x₂ = S⁻¹(b₂ − A₂₁ A₁₁⁻¹ b₁), x₁ = A₁₁⁻¹ b₁ − Y x₂.
 //!
-//! Cost: O(m·25) to factor, O(m·11 + 12m) per solve, i.e. linear in the number of poles.
+//! Cost: O(m·25) to factor, O(m·10 + 9m) per solve (the band substitutions, the hub rows of
+//! A₂₁ z and Y x₂; node 0's rows of A₂₁ have six entries), i.e. linear in the number of poles.
 //! Pivoting inside the band is omitted: the matrices solved here (effective matrices
 //! (1−α_m)M + γ'C + β'K of the generalized-α method, and the static stiffness of a ring
 //! clamped at node 0) have a positive definite symmetric part, for which Gaussian elimination
@@ -476,11 +477,21 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         let (border, z) = x.split_at_mut(6);
         self.band_solve(z);
         let mut r2 = SVector::<T, 6>::from_fn(|p, _| border[p]);
-        // A₂₁ z, column by column of A₂₁ (column-major: contiguous), each row's sum in q order
+        // A₂₁ z, column by column of A₂₁ (column-major: contiguous), each row's sum in q order:
+        // the hub rows over every interior column; node 0's rows couple to nodes 1 and n_r − 1
+        // only (the ring's closure), so their sums run over those six columns (the others are
+        // structural zeros, whose terms would add nothing)
+        let a21 = self.a21.as_slice();
         let mut s = [T::zero(); 6];
-        for (col, zq) in self.a21.as_slice().chunks_exact(6).zip(z.iter()) {
-            for p in 0..6 {
+        for (col, zq) in a21.chunks_exact(6).zip(z.iter()) {
+            for p in 0..3 {
                 s[p] += col[p] * *zq;
+            }
+        }
+        for q in (0..3).chain(m - 3..m) {
+            let col = &a21[6 * q..6 * q + 6];
+            for p in 3..6 {
+                s[p] += col[p] * z[q];
             }
         }
         for p in 0..6 {
