@@ -365,7 +365,8 @@ impl RimNonlinear {
             let mut closed = None;
             let qs = q.as_slice();
             let hub_q = [qs[dof::XI], qs[dof::ETA]];
-            magnetic::gaps_with_slopes_of(p, hub_q, |j| qs[dof::u(p.pole_node(j))], theta, |j, [gap, g1, g2]| {
+            let u_j = |j| qs[dof::u(p.pole_node(j))];
+            magnetic::gaps_with_slopes_along(p, hub_q, u_j, theta, |j, er, [gap, g1, g2]| {
                 if closed.is_some() {
                     return;
                 }
@@ -379,7 +380,6 @@ impl RimNonlinear {
                 };
                 let rj = f - e2 * (p.mag_k_radial * gap + p.mag_preload);
                 let sj = df - e2 * p.mag_k_radial;
-                let (er, _) = polar_basis(magnetic::pole_angle(p, j));
                 let c = [(dof::u(p.pole_node(j)), 1.0), (dof::XI, er[0]), (dof::ETA, er[1])];
                 for (i, ci) in c {
                     r[i] += rj * ci;

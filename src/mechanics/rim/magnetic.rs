@@ -254,6 +254,18 @@ pub fn gaps_with_slopes_of(
     rotor_angle: f64,
     mut each: impl FnMut(usize, [f64; 3]),
 ) {
+    gaps_with_slopes_along(p, hub, u_j, rotor_angle, |j, _, g| each(j, g));
+}
+
+/// [`gaps_with_slopes_of`] with each pole's radial unit vector ê_r(θ_j) given to
+/// `each(j, ê_r, ·)` as well (the direction its pull acts along on the hub, computed once).
+pub fn gaps_with_slopes_along(
+    p: &RimParams,
+    hub: [f64; 2],
+    u_j: impl Fn(usize) -> f64,
+    rotor_angle: f64,
+    mut each: impl FnMut(usize, [f64; 2], [f64; 3]),
+) {
     let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
     let [xs, ys] = p.eccentricity;
     // R(−Θ)e_s and its derivatives: d/dΘ (a, b) = (b, −a), d²/dΘ² = −(a, b)
@@ -275,7 +287,7 @@ pub fn gaps_with_slopes_of(
         let gap = p.stator_radius + ds - p.pole_face_radius - p.shapes.rotor(j) - radial;
         let g1 = ds1 - (e1.0 * er[0] + e1.1 * er[1]);
         let g2 = ds2 + (e.0 * er[0] + e.1 * er[1]);
-        each(j, [gap, g1, g2]);
+        each(j, [er[0], er[1]], [gap, g1, g2]);
     }
 }
 
