@@ -966,3 +966,45 @@ fn mesh_follows_the_pole_count() {
         }
     }
 }
+
+/// The steady start of a rim with many poles (one ring element per pole, the prototype scaled
+/// as the benchmark's pole sweep scales it: the same total magnetic stiffness and pull): the
+/// operating point's Newton iteration reaches its round-off floor, which grows with the DOFs
+/// and the ring's stiffness, and stops there — the start is the synchronous state (not rest,
+/// with a notice), so that the steady run needs one Newton iteration per sub-step on the kept
+/// tangent. At 300 poles the floor was above the former fixed tolerance.
+#[test]
+fn many_poles_start_in_the_steady_state() {
+    for n in [300usize, 416] {
+        let r = 52.0 / n as f64;
+        let w = 4.0 * std::f64::consts::PI * 50.0 / n as f64;
+        let w52 = 4.0 * std::f64::consts::PI * 50.0 / 52.0;
+        let m = Machine::load("prototype", None).unwrap();
+        let mut v = m.resolved_values();
+        for (k, x) in [
+            ("pole.count", n as f64),
+            ("rim.elements_per_pole", 1.0),
+            ("plates.count", (n / 4) as f64),
+            ("probe_pole", 1.0),
+            ("magnetic.k_radial", -1.67e7 * r),
+            ("magnetic.preload", 6.27e5 * r),
+            ("magnetic.k_tangential", 8.75e6 * r),
+            ("unbalance.mass", 100.0 * (w52 / w).powi(2)),
+            ("unbalance.radius", 4.0),
+        ] {
+            v.set(k, x);
+        }
+        let mut s = hydrogenerator::sim::build(&m, &v).unwrap();
+        let inputs = Inputs::default();
+        let notices = s.initialize(0.0, &inputs).unwrap();
+        assert!(notices.is_empty(), "{n} poles: {:?}", notices.iter().map(|x| &x.text).collect::<Vec<_>>());
+        s.step(0.01, &inputs).unwrap();
+        let a = s.stepper_stats().unwrap();
+        for _ in 0..5 {
+            s.step(0.01, &inputs).unwrap();
+        }
+        let b = s.stepper_stats().unwrap();
+        let per = (b.iterations - a.iterations) as f64 / (b.substeps - a.substeps) as f64;
+        assert!(per < 1.5, "{n} poles: {per} Newton iterations per sub-step");
+    }
+}
