@@ -997,7 +997,11 @@ fn many_poles_start_in_the_steady_state() {
         let mut s = hydrogenerator::sim::build(&m, &v).unwrap();
         let inputs = Inputs::default();
         let notices = s.initialize(0.0, &inputs).unwrap();
-        assert!(notices.is_empty(), "{n} poles: {:?}", notices.iter().map(|x| &x.text).collect::<Vec<_>>());
+        assert!(
+            notices.is_empty(),
+            "{n} poles: {:?}",
+            notices.iter().map(|x| &x.text).collect::<Vec<_>>()
+        );
         s.step(0.01, &inputs).unwrap();
         let a = s.stepper_stats().unwrap();
         for _ in 0..5 {
