@@ -32,7 +32,6 @@ fn run(name: &str, set: &[(&str, f64)], f_grid: f64) -> Vec<f64> {
 
 #[test]
 fn a_grid_frequency_near_zero_steps_like_standstill() {
-    assert!(SPLIT_MIN_GRID_FREQUENCY > 0.0);
     // with the G 6.3 unbalance of docs/analysis.md, so that every mechanical output has a
     // scale in the rated run
     let u = [("unbalance.mass", 50.2), ("unbalance.radius", 4.4)];

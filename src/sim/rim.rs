@@ -65,7 +65,6 @@ use super::electrical::{ElectricalSide, GridPhase, InputPath, PathAt};
 use super::*;
 use crate::bytes::{Reader, Writer};
 use crate::mechanics::electromech::wrap_lead;
-use crate::mechanics::rim::pole::polar_basis;
 use crate::mechanics::rim::speed::{Drive, OperatingPointError, Powers, SpeedModel, SpeedWork, SLOT};
 use crate::mechanics::rim::{dof, magnetic, static_instability, RimMatrices, RimModel, RimParams};
 use crate::sim::rim_nonlinear::RimNonlinear;
@@ -341,7 +340,7 @@ impl RimSim {
 
     fn outputs_at_state(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, theta: f64, t: f64) -> Outputs {
         let (d, c) = self.drive_at(q, v, y, t);
-        let mut o = rim_outputs(&self.model, &self.speed, q, v, theta, &d, self.field_of(&d));
+        let mut o = rim_outputs(self, q, v, theta, &d, self.field_of(&d));
         if let Some(nl) = self.active_nonlinear() {
             nl.patch_outputs(q, v, theta, o.speed, &mut o);
         }
@@ -1182,15 +1181,8 @@ pub fn build_rim_in(
 /// Outputs of the flexible-rim machine for the hub-frame state (q, q̇) at hub angle Θ, with
 /// the drive `d` (its tangential forces) and the field of the radial pull relative to
 /// `magnetic.flux_density`.
-pub fn rim_outputs(
-    model: &RimModel,
-    speed: &SpeedModel,
-    u: &DVector<f64>,
-    v: &DVector<f64>,
-    angle: f64,
-    d: &Drive,
-    field: f64,
-) -> Outputs {
+fn rim_outputs(sim: &RimSim, u: &DVector<f64>, v: &DVector<f64>, angle: f64, d: &Drive, field: f64) -> Outputs {
+    let (model, speed, poles) = (&sim.model, &sim.speed, &sim.work.poles[..]);
     let p = &model.p;
     let omega = d.omega_s + v[SLOT];
     let (c, s) = (angle.cos(), angle.sin());
@@ -1199,26 +1191,27 @@ pub fn rim_outputs(
     // stator-frame hub velocity R(Θ)(ḣ + Ω S h)
     let (vx, vy) = rot(v[dof::XI] - omega * u[dof::ETA], v[dof::ETA] + omega * u[dof::XI]);
     let tangential = speed.tangential_forces(u, v, d);
-    let gaps = magnetic::gaps(p, u.as_slice(), angle);
+    // one pass over the poles: the pull's resultant and the smallest gap (pole directions
+    // from the table computed once per machine: ê_r = (cos θ_j, sin θ_j), ê_t = (−sin, cos))
     let (mut fx, mut fy) = (0.0, 0.0);
-    for (j, (gap, _)) in gaps.iter().enumerate() {
-        let (er, et) = polar_basis(magnetic::pole_angle(p, j));
-        let fr = magnetic::radial_force(p, *gap, field);
+    let (mut gmin, mut amin) = (f64::INFINITY, 0.0);
+    for (j, (gap, at)) in magnetic::gaps_in(p, poles, u.as_slice(), angle).enumerate() {
+        let er = poles[j].er;
+        let et = [-er[1], er[0]];
+        let fr = magnetic::radial_force(p, gap, field);
         fx += fr * er[0] + tangential[j] * et[0];
         fy += fr * er[1] + tangential[j] * et[1];
+        if gap < gmin {
+            (gmin, amin) = (gap, at);
+        }
     }
     let (ux, uy) = rot(fx, fy);
-    let (gmin, amin) = gaps
-        .iter()
-        .copied()
-        .fold((f64::INFINITY, 0.0), |b, g| if g.0 < b.0 { g } else { b });
     let nr = model.nr;
-    let radial: Vec<f64> = (0..nr).map(|i| u[dof::u(i)]).collect();
-    let expansion = radial.iter().sum::<f64>() / nr as f64;
+    let radial = (0..nr).map(|i| u[dof::u(i)]);
+    let expansion = radial.clone().sum::<f64>() / nr as f64;
     let ov = radial
-        .iter()
         .enumerate()
-        .map(|(i, r)| Complex64::from_polar(*r, -2.0 * 2.0 * std::f64::consts::PI * i as f64 / nr as f64))
+        .map(|(i, r)| Complex64::from_polar(r, -2.0 * 2.0 * std::f64::consts::PI * i as f64 / nr as f64))
         .sum::<Complex64>();
     let probe = p.pole_node(p.probe_pole);
     let lead = wrap_lead(u[SLOT], p.pole_count as f64 / 2.0);

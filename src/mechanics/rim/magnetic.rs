@@ -166,6 +166,17 @@ fn gap_iter<'a>(p: &'a RimParams, u: &'a [f64], rotor_angle: f64) -> impl Iterat
     gap_iter_in(p, pole_directions(p), u, rotor_angle)
 }
 
+/// The gaps of [`gaps`], pole by pole, with the poles' directions given (`poles`:
+/// [`pole_directions`] of `p`, computed once per machine): allocation-free, the same values.
+pub fn gaps_in<'a>(
+    p: &'a RimParams,
+    poles: &'a [PoleDirection],
+    u: &'a [f64],
+    rotor_angle: f64,
+) -> impl Iterator<Item = (f64, f64)> + 'a {
+    gap_iter_in(p, poles, u, rotor_angle)
+}
+
 /// The gaps of [`gaps`] with the poles' directions given.
 fn gap_iter_in<'a, P: AsRef<[PoleDirection]> + 'a>(
     p: &'a RimParams,
