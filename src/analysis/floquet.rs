@@ -65,7 +65,7 @@ use super::modal::{modes_of_partial_spectrum, modes_of_spectrum, Mode};
 use super::operating::{About, Linearised, Prepared};
 use crate::limits;
 use crate::sim::{Inputs, MachineSim};
-use crate::solver::stepper::State;
+use crate::solver::stepper::{NewtonStop, State};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -210,6 +210,8 @@ pub fn run_from(
     steps: usize,
 ) -> Result<State, AnalysisError> {
     let mut run = sim.clone_box();
+    // the monodromy's finite differences need trajectories smooth in their start
+    run.equations().set_newton_stop(NewtonStop::Correction);
     run.equations()
         .replace_state(start.clone())
         .map_err(|e| AnalysisError::Residual(format!("Floquet analysis, start of a period: {e}")))?;
@@ -230,6 +232,8 @@ pub fn record_from(
     steps: usize,
 ) -> Result<Vec<DVector<f64>>, AnalysisError> {
     let mut run = sim.clone_box();
+    // the monodromy's finite differences need trajectories smooth in their start
+    run.equations().set_newton_stop(NewtonStop::Correction);
     run.equations()
         .replace_state(start.clone())
         .map_err(|e| AnalysisError::Residual(format!("Floquet analysis, start of a period: {e}")))?;

@@ -116,6 +116,10 @@ pub trait Equations: Dynamics {
     fn reduction(&self) -> Option<Reduction> {
         None
     }
+    /// The clauses of the stepper's Newton convergence test
+    /// ([`crate::solver::stepper::NewtonStop`]); an analysis that takes finite differences of
+    /// trajectories asks for [`NewtonStop::Correction`](crate::solver::stepper::NewtonStop).
+    fn set_newton_stop(&mut self, stop: crate::solver::stepper::NewtonStop);
     /// Impose the rotor speed [rad/s] of a machine whose speed is not a state
     /// ([`SpeedSource::Imposed`]); the others refuse (their speed follows `f_grid`).
     fn impose_speed(&mut self, omega: f64) -> Result<(), SimError> {

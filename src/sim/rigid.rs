@@ -846,6 +846,9 @@ impl MachineSim for RigidSim {
 }
 
 impl super::equations::Equations for RigidSim {
+    fn set_newton_stop(&mut self, stop: crate::solver::stepper::NewtonStop) {
+        self.int.stepper.stop = stop;
+    }
     fn state_now(&self) -> std::borrow::Cow<'_, State> {
         std::borrow::Cow::Borrowed(&self.int.state)
     }

@@ -757,6 +757,9 @@ impl MachineSim for RigidTiltingPadSim {
 }
 
 impl super::equations::Equations for RigidTiltingPadSim {
+    fn set_newton_stop(&mut self, stop: crate::solver::stepper::NewtonStop) {
+        self.int.stepper.stop = stop;
+    }
     fn state_now(&self) -> std::borrow::Cow<'_, State> {
         std::borrow::Cow::Borrowed(&self.int.state)
     }

@@ -1033,6 +1033,9 @@ impl MachineSim for RimSim {
 }
 
 impl super::equations::Equations for RimSim {
+    fn set_newton_stop(&mut self, stop: crate::solver::stepper::NewtonStop) {
+        self.int.stepper.stop = stop;
+    }
     /// The physical state (of the reduced rim reconstructed, T z).
     fn state_now(&self) -> Cow<'_, State> {
         self.physical_state()

@@ -61,6 +61,13 @@
 //! accepted on it measures none, so the rate ages, and one taken on a fresh tangent
 //! understates the contraction of a kept one by orders).
 //!
+//! The second clause makes the number of iterations, and so the error left within the
+//! tolerance, jump between neighbouring trajectories. An analysis that differentiates
+//! trajectories with respect to their start by finite differences (the Floquet monodromy,
+//! `analysis::floquet`) needs them smooth far below the tolerance, and takes the first clause
+//! alone ([`NewtonStop::Correction`]; [`Stepper::stop`]): its one confirming iteration of a
+//! quadratically converging Newton leaves an error of the order of the tolerance squared.
+//!
 //! # Sub-steps and admissibility
 //! A communication step h is split into n = ⌈h/h_max⌉ equal sub-steps, refused before any
 //! work when n exceeds [`limits::MAX_SUBSTEPS_PER_STEP`]. After each sub-step the machine
@@ -604,6 +611,8 @@ pub struct Stepper {
     /// A restored [`Reuse::AcrossSteps`] tangent not yet factorised in the machine.
     restore_pending: bool,
     work: Work,
+    /// The clauses of the convergence test ([`NewtonStop`]).
+    pub stop: NewtonStop,
 }
 
 /// Number and length of equal sub-steps no longer than `max_step` covering `h`, refused
@@ -650,6 +659,19 @@ pub fn converged(dx: &DVector<f64>, x: &DVector<f64>, n: usize, slot: Option<usi
         _ => pass(amax(dq), amax(xq)),
     };
     structure && pass(amax(&dx[n..]), amax(&x[n..]))
+}
+
+/// Which clauses of the convergence test end a Newton iteration (module doc, "The
+/// convergence test"). Not part of the saved state: a setting of the simulation's owner.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NewtonStop {
+    /// The correction within the tolerance ([`converged`]) or the predicted error within it
+    /// ([`predicted_converged`]): the time domain's setting.
+    #[default]
+    Predicted,
+    /// The correction within the tolerance alone: trajectories smooth in their start far
+    /// below the tolerance, for finite differences of trajectories.
+    Correction,
 }
 
 /// The second clause of the Newton iteration's convergence test [HW96, §IV.8]: with
@@ -736,6 +758,7 @@ impl Stepper {
             stats: Stats::default(),
             restore_pending: false,
             work: Work::default(),
+            stop: NewtonStop::default(),
         }
     }
 
@@ -1008,7 +1031,8 @@ impl Stepper {
             // the convergence test: the correction within the tolerance, or (from the second
             // iteration on, on a contraction) the error it predicts
             let scaled = groups.scaled();
-            if groups.converged() || predicted_converged(scaled, last_scaled) || stagnates {
+            let predicted = self.stop == NewtonStop::Predicted && predicted_converged(scaled, last_scaled);
+            if groups.converged() || predicted || stagnates {
                 done = true;
                 break;
             }
