@@ -47,6 +47,7 @@ impl Coefficient {
         ][self as usize]
     }
 
+    #[inline]
     pub fn is_stiffness(self) -> bool {
         (self as usize) < 4
     }

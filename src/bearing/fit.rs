@@ -286,8 +286,15 @@ impl HermiteBasis {
     /// The basis at ε = `e` on the nodes `x` (at least two, increasing).
     #[inline]
     pub fn at(x: &[f64], e: f64) -> Self {
+        Self::on_segment(x, Self::segment(x, e), e)
+    }
+
+    /// The segment of ε = `e`: x_i ≤ ε < x_{i+1}, the last one beyond the end (and for an ε
+    /// that compares with nothing, NaN), the first one below the start.
+    #[inline]
+    pub fn segment(x: &[f64], e: f64) -> usize {
         let n = x.len();
-        let i = if e >= x[n - 2] {
+        if e >= x[n - 2] {
             n - 2
         } else {
             // binary search for x[i] <= e < x[i+1]
@@ -295,7 +302,12 @@ impl HermiteBasis {
                 Ok(i) => i.min(n - 2),
                 Err(i) => i.saturating_sub(1).min(n - 2),
             }
-        };
+        }
+    }
+
+    /// The basis at ε = `e` on segment `i` of the nodes `x` ([`HermiteBasis::segment`]).
+    #[inline]
+    pub fn on_segment(x: &[f64], i: usize, e: f64) -> Self {
         let h = x[i + 1] - x[i];
         let t = (e - x[i]) / h;
         let (t2, t3) = (t * t, t * t * t);
@@ -328,12 +340,32 @@ impl HermiteBasis {
     /// (y1, m1) at x_{i+1} (m the slopes).
     #[inline]
     pub fn combine(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> [f64; 3] {
-        let (b, d, s, h) = (&self.b, &self.d, &self.s, self.h);
-        let (m0, m1) = (m0 * h, m1 * h);
-        let v = b[0] * y0 + b[1] * m0 + b[2] * y1 + b[3] * m1;
-        let dv = (d[0] * y0 + d[1] * m0 + d[2] * y1 + d[3] * m1) / h;
-        let iv = h * (s[0] * y0 + s[1] * m0 + s[2] * y1 + s[3] * m1);
-        [v, dv, iv]
+        [
+            self.value(y0, y1, m0, m1),
+            self.slope(y0, y1, m0, m1),
+            self.integral(y0, y1, m0, m1),
+        ]
+    }
+
+    /// The value of [`HermiteBasis::combine`] alone.
+    #[inline]
+    pub fn value(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> f64 {
+        let (b, h) = (&self.b, self.h);
+        b[0] * y0 + b[1] * (m0 * h) + b[2] * y1 + b[3] * (m1 * h)
+    }
+
+    /// The derivative of [`HermiteBasis::combine`] alone.
+    #[inline]
+    pub fn slope(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> f64 {
+        let (d, h) = (&self.d, self.h);
+        (d[0] * y0 + d[1] * (m0 * h) + d[2] * y1 + d[3] * (m1 * h)) / h
+    }
+
+    /// The integral over [x_i, ε] of [`HermiteBasis::combine`] alone.
+    #[inline]
+    pub fn integral(&self, y0: f64, y1: f64, m0: f64, m1: f64) -> f64 {
+        let (s, h) = (&self.s, self.h);
+        h * (s[0] * y0 + s[1] * (m0 * h) + s[2] * y1 + s[3] * (m1 * h))
     }
 }
 

@@ -19,7 +19,7 @@
 use super::coefficients::{Coefficient, LocalModel, Variant};
 use super::map::CurveSet;
 use super::pad_forces::PadForceTable;
-use super::table_bank::TableBank;
+use super::table_bank::{BankPoint, TableBank};
 use super::BearingError;
 use nalgebra::{Matrix2, Vector2};
 
@@ -182,88 +182,144 @@ impl TiltingPadForce {
     }
 
     /// Local matrices (stiffness used for the force, damping) at ε and the N-pad phase
-    /// (cos ψ, sin ψ), and with `tangent` their ε- and α-derivatives (else left zero).
-    #[inline]
+    /// (cos ψ, sin ψ): `[value, ∂/∂ε, ∂/∂α]` of each, what `need` asks for and the rest
+    /// left zero. The local displacement T e = (|e|, 0) meets the stiffness's first column
+    /// (k_ξξ, k_ηξ) alone: a force ([`Need::Force`]) takes that column and the damping; a
+    /// tangent ([`Need::Tangent`]) the whole stiffness (for K_T) with the derivatives of its
+    /// first column, and the damping with its derivatives. The curves are evaluated only
+    /// where asked ([`super::table_bank::BankPoint`]), by the arithmetic of a full
+    /// evaluation: every entry computed is the same to the last bit whatever `need`.
+    // always inlined: `need` is then a constant, and each coefficient's path is decided by
+    // the compiler, not at every evaluation
+    #[inline(always)]
     #[allow(clippy::type_complexity)]
-    fn local(
-        &self,
-        eps: f64,
-        (cp, sp): (f64, f64),
-        kscale: f64,
-        tangent: bool,
-    ) -> ([Matrix2<f64>; 3], [Matrix2<f64>; 3]) {
+    fn local(&self, eps: f64, psi: (f64, f64), kscale: f64, need: Need) -> ([Matrix2<f64>; 3], [Matrix2<f64>; 3]) {
+        use Coefficient as K;
         let model = LocalModel {
             pads: self.pads,
             first_pivot: self.first_pivot,
             variant: self.variant,
         };
-        // value, ∂/∂ε, ∂/∂α of the eight coefficients (k then c, each in the order ξξ, ξη, ηξ, ηη)
-        let mut out = [[0.0; 8]; 3];
-        let bank = self.bank.as_ref().map(|b| (b, b.eval(eps)));
-        for coef in Coefficient::ALL {
-            let ci = coef as usize;
-            let stiff = coef.is_stiffness();
-            let secant = stiff || self.secant_damping;
-            let ((kp, dkp), (km, dkm)) = match &bank {
-                Some((b, at)) if secant => (b.secant(at, 2 * ci, eps), b.secant(at, 2 * ci + 1, eps)),
-                Some((b, at)) => (b.plain(at, 2 * ci), b.plain(at, 2 * ci + 1)),
-                None => {
-                    let (cmax, cmin) = (&self.curves.curves[2 * ci], &self.curves.curves[2 * ci + 1]);
-                    if secant {
-                        (cmax.secant(eps), cmin.secant(eps))
-                    } else {
-                        (cmax.eval(eps), cmin.eval(eps))
-                    }
-                }
+        let bank = self.bank.as_ref().map(|b| b.at(eps));
+        // (a macro, not a closure: each coefficient's call is inlined with its constants)
+        macro_rules! at {
+            ($coef:expr, $slope:expr) => {
+                self.coefficient(bank.as_ref(), &model, eps, psi, kscale, $coef, $slope)
             };
-            let (v, dv, da) = model.eval(coef, kp, km, dkp, dkm, cp, sp);
-            let s = if stiff { kscale } else { 1.0 };
-            out[0][ci] = v * s;
-            if tangent {
-                out[1][ci] = dv * s;
-                out[2][ci] = da * s;
-            }
         }
+        let tangent = need == Need::Tangent;
+        // value, ∂/∂ε, ∂/∂α of each coefficient
+        let (kxx, kex) = (at!(K::Kxixi, tangent), at!(K::Ketaxi, tangent));
+        let (kxe, kee) = if tangent {
+            (at!(K::Kxieta, false), at!(K::Ketaeta, false))
+        } else {
+            ([0.0; 3], [0.0; 3])
+        };
+        let (cxx, cxe, cex, cee) = (
+            at!(K::Cxixi, tangent),
+            at!(K::Cxieta, tangent),
+            at!(K::Cetaxi, tangent),
+            at!(K::Cetaeta, tangent),
+        );
         // Coefficient::index: ξξ (0, 0), ξη (0, 1), ηξ (1, 0), ηη (1, 1)
-        let m = |o: &[f64; 8], at: usize| Matrix2::new(o[at], o[at + 1], o[at + 2], o[at + 3]);
         (
-            [m(&out[0], 0), m(&out[1], 0), m(&out[2], 0)],
-            [m(&out[0], 4), m(&out[1], 4), m(&out[2], 4)],
+            std::array::from_fn(|j| Matrix2::new(kxx[j], kxe[j], kex[j], kee[j])),
+            std::array::from_fn(|j| Matrix2::new(cxx[j], cxe[j], cex[j], cee[j])),
         )
     }
 
-    /// [`JournalForce::evaluate`] with `tangent`; without it the force, ε and the
-    /// fixed-frame matrices alone (`dfde`, `dfdv` zero, α not computed: NaN).
+    /// Coefficient `coef`'s value (stiffness scaled by `kscale`) and, with `slope`, its ε-
+    /// and α-derivatives (else 0) at ε and the N-pad phase `psi`, from the curves' bank point
+    /// (or the curves one by one where they have no bank).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the local model's inputs, one per physical quantity
+    fn coefficient(
+        &self,
+        bank: Option<&BankPoint<'_>>,
+        model: &LocalModel,
+        eps: f64,
+        (cp, sp): (f64, f64),
+        kscale: f64,
+        coef: Coefficient,
+        slope: bool,
+    ) -> [f64; 3] {
+        let ci = coef as usize;
+        let stiff = coef.is_stiffness();
+        let secant = stiff || self.secant_damping;
+        let ((kp, dkp), (km, dkm)) = match bank {
+            Some(at) if secant => (at.secant(2 * ci, slope), at.secant(2 * ci + 1, slope)),
+            Some(at) => (at.plain(2 * ci, slope), at.plain(2 * ci + 1, slope)),
+            None => {
+                let (cmax, cmin) = (&self.curves.curves[2 * ci], &self.curves.curves[2 * ci + 1]);
+                if secant {
+                    (cmax.secant(eps), cmin.secant(eps))
+                } else {
+                    (cmax.eval(eps), cmin.eval(eps))
+                }
+            }
+        };
+        let (v, dv, da) = model.eval(coef, kp, km, dkp, dkm, cp, sp);
+        let s = if stiff { kscale } else { 1.0 };
+        if slope {
+            [v * s, dv * s, da * s]
+        } else {
+            [v * s, 0.0, 0.0]
+        }
+    }
+
+    /// The journal's polar state at displacement `e`: |e|, ε, whether it is centred, the
+    /// load angle's direction u = e/|e| (α = θ₀ at the centre) and the N-pad phase.
     #[inline]
-    fn state(&self, e: [f64; 2], v: [f64; 2], omega: f64, tangent: bool) -> BearingState {
-        let ev = Vector2::new(e[0], e[1]);
-        let vv = Vector2::new(v[0], v[1]);
-        let r = ev.norm();
+    fn polar(&self, e: [f64; 2]) -> Polar {
+        let r = Vector2::new(e[0], e[1]).norm();
         let cb = self.clearance;
-        let eps = r / cb;
         let centred = r <= 1e-12 * cb;
         let ph = self.phase();
-        // the load angle's direction u = e/|e| (α = θ₀ at the centre) and the N-pad phase
         let (ca, sa) = if centred { (ph.c0, ph.s0) } else { (e[0] / r, e[1] / r) };
         let psi = if centred { (1.0, 0.0) } else { ph.at(ca, sa) };
-        let alpha = match (tangent, centred) {
-            (false, _) => f64::NAN,
-            (true, true) => self.first_pivot,
-            (true, false) => e[1].atan2(e[0]),
-        };
+        Polar {
+            r,
+            eps: r / cb,
+            centred,
+            ca,
+            sa,
+            psi,
+        }
+    }
+
+    /// The local force f = −(K[:,0] |e| + C w), w = T v, with T = T(α) ([PaperA, eqs. 12–13]),
+    /// and the fixed-frame force Tᵀ f.
+    #[inline]
+    fn film_force(
+        p: &Polar,
+        k: &Matrix2<f64>,
+        c: &Matrix2<f64>,
+        t: &Matrix2<f64>,
+        vv: &Vector2<f64>,
+    ) -> [Vector2<f64>; 2] {
+        let w = t * vv;
+        let kcol = Vector2::new(k[(0, 0)], k[(1, 0)]);
+        let f_loc = -(kcol * p.r + c * w);
+        [f_loc, t.transpose() * f_loc]
+    }
+
+    /// [`JournalForce::evaluate`]: force, tangent and the fixed-frame matrices.
+    #[inline]
+    fn state(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
+        let vv = Vector2::new(v[0], v[1]);
+        let p = self.polar(e);
+        let (r, eps, cb) = (p.r, p.eps, self.clearance);
+        let (ca, sa) = (p.ca, p.sa);
+        let alpha = if p.centred { self.first_pivot } else { e[1].atan2(e[0]) };
         let kscale = omega / self.curves.omega_ref;
-        let (k, c) = self.local(eps, psi, kscale, tangent);
+        let (k, c) = self.local(eps, p.psi, kscale, Need::Tangent);
         let (t, dt) = rot(sa, ca);
         let w = t * vv;
-        // local force f = −(K[:,0] r + C w)
         let kcol = Vector2::new(k[0][(0, 0)], k[0][(1, 0)]);
-        let f_loc = -(kcol * r + c[0] * w);
-        let force = t.transpose() * f_loc;
+        let [f_loc, force] = Self::film_force(&p, &k[0], &c[0], &t, &vv);
         let k_fixed = t.transpose() * k[0] * t;
         let c_fixed = t.transpose() * c[0] * t;
-        let (dfde, dfdv) = if !tangent {
-            (Matrix2::zeros(), Matrix2::zeros())
-        } else if centred {
+        let (dfde, dfdv) = if p.centred {
             // Limit at e = 0 along α = θ₀: only the r-derivative of the stiffness term and
             // the damping's ε-derivative contribute; the force is −K_T(0) e − C_T v to first order.
             (-k_fixed, -c_fixed)
@@ -289,6 +345,43 @@ impl TiltingPadForce {
             out_of_range: eps > self.curves.eps_max,
         }
     }
+
+    /// [`JournalForce::evaluate_force`]: the force of [`TiltingPadForce::state`] from the
+    /// coefficients it needs alone (no tangent, no load angle, no fixed-frame matrices).
+    #[inline]
+    fn force_only(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
+        let vv = Vector2::new(v[0], v[1]);
+        let p = self.polar(e);
+        let kscale = omega / self.curves.omega_ref;
+        let (k, c) = self.local(p.eps, p.psi, kscale, Need::Force);
+        let (t, _) = rot(p.sa, p.ca);
+        let [_, force] = Self::film_force(&p, &k[0], &c[0], &t, &vv);
+        ([force[0], force[1]], p.eps)
+    }
+}
+
+/// What [`TiltingPadForce::local`] evaluates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Need {
+    /// The coefficients that act in the force (the stiffness's first column, the damping).
+    Force,
+    /// Every coefficient, with the derivatives the tangent takes.
+    Tangent,
+}
+
+/// The journal's displacement in polar form ([`TiltingPadForce::polar`]).
+#[derive(Clone, Copy, Debug)]
+struct Polar {
+    /// |e| [m] and ε = |e|/c_b.
+    r: f64,
+    eps: f64,
+    /// |e| ≤ 10⁻¹² c_b: the load angle is taken as θ₀.
+    centred: bool,
+    /// cos α, sin α.
+    ca: f64,
+    sa: f64,
+    /// (cos ψ, sin ψ), ψ = N(α − θ₀).
+    psi: (f64, f64),
 }
 
 /// T(α) of [PaperA, eq. 11] and dT/dα from s = sin α, c = cos α.
@@ -325,12 +418,11 @@ impl JournalForce for TiltingPadForce {
     }
 
     fn evaluate(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
-        self.state(e, v, omega, true)
+        self.state(e, v, omega)
     }
 
     fn evaluate_force(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
-        let s = self.state(e, v, omega, false);
-        (s.force, s.eps)
+        self.force_only(e, v, omega)
     }
 
     fn eps_max(&self) -> f64 {
@@ -439,6 +531,76 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The bits of every number of a state (NaN and the sign of zero included).
+    fn bits(s: &BearingState) -> Vec<u64> {
+        let mut v: Vec<f64> = vec![s.force[0], s.force[1], s.eps, s.alpha];
+        for m in [&s.dfde, &s.dfdv, &s.k_fixed, &s.c_fixed] {
+            v.extend(m.iter());
+        }
+        v.iter()
+            .map(|x| x.to_bits())
+            .chain([u64::from(s.out_of_range)])
+            .collect()
+    }
+
+    #[test]
+    fn the_bank_and_the_force_alone_equal_the_curve_by_curve_law_to_the_last_bit() {
+        // the synthetic fits sampled on a graded grid: 16 tables on one grid, a bank
+        let fits = synthetic(Variant::default()).curves;
+        let rows: Vec<[f64; 17]> = (0..30)
+            .map(|i| {
+                let eps = 0.95 * (1.0 - (1.0 - i as f64 / 29.0).powi(2));
+                let mut row = [eps; 17];
+                for (c, curve) in fits.curves.iter().enumerate() {
+                    row[c + 1] = curve.eval(eps).0;
+                }
+                row
+            })
+            .collect();
+        let cs = CurveSet::from_table(&rows, 200.0, "synthetic table").unwrap();
+        let variants = [
+            Variant::default(),
+            Variant {
+                load_angle: LoadAngle::Max,
+                ..Variant::default()
+            },
+            Variant {
+                cross_stiffness: false,
+                load_angle: LoadAngle::Min,
+                cross_damping: false,
+            },
+        ];
+        let mut n = 0;
+        for var in variants {
+            for secant_damping in [false, true] {
+                let mut banked = TiltingPadForce::new(cs.clone(), 8, 0.1, 1.3e-4, var).unwrap();
+                banked.secant_damping = secant_damping;
+                assert!(banked.bank.is_some());
+                let mut plain = banked.clone();
+                plain.bank = None;
+                for k in 0..400 {
+                    let (a, rho) = (0.37 * k as f64, [0.0, 1e-17, 1e-11, 0.4, 0.8, 0.9999, 1.2][k % 7]);
+                    let r = rho * 1.3e-4;
+                    let e = [r * a.cos(), r * a.sin()];
+                    let v = [0.02 * (0.3 * k as f64).sin(), -0.01 * (0.7 * k as f64).cos()];
+                    let omega = [180.0, -50.0, 0.0][k % 3];
+                    let s = plain.evaluate(e, v, omega);
+                    assert_eq!(bits(&banked.evaluate(e, v, omega)), bits(&s), "ε = {rho}, α = {a}");
+                    for law in [&banked, &plain] {
+                        let (f, eps) = law.evaluate_force(e, v, omega);
+                        assert_eq!(
+                            [f[0].to_bits(), f[1].to_bits(), eps.to_bits()],
+                            [s.force[0].to_bits(), s.force[1].to_bits(), s.eps.to_bits()],
+                            "force alone at ε = {rho}, α = {a}"
+                        );
+                    }
+                    n += 1;
+                }
+            }
+        }
+        assert_eq!(n, 2400);
     }
 
     #[test]

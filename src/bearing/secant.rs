@@ -15,11 +15,21 @@
 /// k(0), k'(0) used below ε = 1e-6.
 #[inline]
 pub fn from_integral(eps: f64, integral: f64, k: f64, k0: f64, dk0: f64) -> (f64, f64) {
+    let keq = value_from_integral(eps, integral, k0, dk0);
     if eps.abs() < 1e-6 {
-        (k0 + 0.5 * dk0 * eps, 0.5 * dk0)
+        (keq, 0.5 * dk0)
     } else {
-        let keq = integral / eps;
         (keq, (k - keq) / eps)
+    }
+}
+
+/// The secant value of [`from_integral`] alone (a force needs no derivative, nor k(ε)).
+#[inline]
+pub fn value_from_integral(eps: f64, integral: f64, k0: f64, dk0: f64) -> f64 {
+    if eps.abs() < 1e-6 {
+        k0 + 0.5 * dk0 * eps
+    } else {
+        integral / eps
     }
 }
 
