@@ -144,6 +144,16 @@ pub const DEFAULT_BEARING_MAP_WORK: f64 = 20.0 * 16.0 * 8.0 * (41.0 * 13.0) * 16
 /// master instantiates.
 pub const BEARING_MAP_CACHE_ENTRIES: usize = 16;
 
+/// Most buckets of a tilting-pad law's segment index (`bearing::table_bank::TableBank`): one
+/// bucket per smallest segment of the ε grid, so that a lookup passes one or two nodes.
+///
+/// Why 4096: the pad solver's maps are on an even ε grid (`map_n_eps` nodes, one bucket per
+/// segment); a machine file's table may be graded, and 4096 buckets serve a segment 4096
+/// times narrower than the range, while the index stays at 32 kB per law. A grid graded more
+/// finely still is searched exactly, with a longer scan from the bucket's first segment
+/// (never more than the grid's nodes).
+pub const TABLE_BANK_MAX_BUCKETS: usize = 4096;
+
 /// Passes of the study's balanced start (`study::frequency_regulation::Plant::new`): the
 /// turbine torque for P_el = P_0 is found by a fixed-point iteration on the stator loss, which
 /// contracts by the loss's share of the power (below 1 %) per pass, so a handful reach 1e-12.

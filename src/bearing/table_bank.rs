@@ -18,9 +18,7 @@ use super::secant;
 /// Number of curves of a tilting-pad law (k^max and k^min of eight coefficients).
 pub const CURVES: usize = 16;
 
-/// Most buckets of the segment index (a grid finer than this many of its smallest segments
-/// per range is still searched exactly, with a longer scan from the bucket's first segment).
-const MAX_BUCKETS: usize = 4096;
+use crate::limits::TABLE_BANK_MAX_BUCKETS;
 
 /// The 16 tables on their shared grid, node by node.
 #[derive(Clone, Debug, PartialEq)]
@@ -86,7 +84,7 @@ impl TableBank {
         let end = x[n - 2];
         let narrowest = x[..n - 1].windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
         let buckets = if end > 0.0 {
-            ((end / narrowest).ceil() as usize).clamp(1, MAX_BUCKETS)
+            ((end / narrowest).ceil() as usize).clamp(1, TABLE_BANK_MAX_BUCKETS)
         } else {
             1
         };
