@@ -1198,7 +1198,9 @@ fn rim_outputs(sim: &RimSim, u: &DVector<f64>, v: &DVector<f64>, angle: f64, d: 
     // from the table computed once per machine: ê_r = (cos θ_j, sin θ_j), ê_t = (−sin, cos))
     let (mut fx, mut fy) = (0.0, 0.0);
     let (mut gmin, mut amin) = (f64::INFINITY, 0.0);
-    for (j, (gap, at)) in magnetic::gaps_in(p, poles, u.as_slice(), angle).enumerate() {
+    let e = magnetic::rotating_eccentricity(p, angle);
+    for j in 0..p.pole_count {
+        let (gap, at) = magnetic::pole_gap(p, poles, j, e, u.as_slice(), angle);
         let er = poles[j].er;
         let et = [-er[1], er[0]];
         let fr = magnetic::radial_force(p, gap, field);

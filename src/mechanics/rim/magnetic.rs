@@ -166,15 +166,36 @@ fn gap_iter<'a>(p: &'a RimParams, u: &'a [f64], rotor_angle: f64) -> impl Iterat
     gap_iter_in(p, pole_directions(p), u, rotor_angle)
 }
 
-/// The gaps of [`gaps`], pole by pole, with the poles' directions given (`poles`:
-/// [`pole_directions`] of `p`, computed once per machine): allocation-free, the same values.
-pub fn gaps_in<'a>(
-    p: &'a RimParams,
-    poles: &'a [PoleDirection],
-    u: &'a [f64],
+/// The stator eccentricity on the rotating axes at rotor angle Θ, R(−Θ)(x_s, y_s): the `e`
+/// of [`pole_gap`].
+#[inline]
+pub fn rotating_eccentricity(p: &RimParams, rotor_angle: f64) -> (f64, f64) {
+    let (c, s) = (rotor_angle.cos(), rotor_angle.sin());
+    let [xs, ys] = p.eccentricity;
+    (c * xs + s * ys, -s * xs + c * ys)
+}
+
+/// The gap of pole j of [`gaps`] and its stator-frame angle, with the poles' directions given
+/// (`poles`: [`pole_directions`] of `p`, computed once per machine) and `e` =
+/// [`rotating_eccentricity`]: the same values, allocation-free.
+#[inline]
+pub fn pole_gap(
+    p: &RimParams,
+    poles: &[PoleDirection],
+    j: usize,
+    e: (f64, f64),
+    u: &[f64],
     rotor_angle: f64,
-) -> impl Iterator<Item = (f64, f64)> + 'a {
-    gap_iter_in(p, poles, u, rotor_angle)
+) -> (f64, f64) {
+    gap_of(
+        p,
+        poles[j],
+        j,
+        e,
+        [u[dof::XI], u[dof::ETA]],
+        u[dof::u(p.pole_node(j))],
+        rotor_angle,
+    )
 }
 
 /// The gaps of [`gaps`] with the poles' directions given.
