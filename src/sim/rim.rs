@@ -71,6 +71,7 @@ use crate::sim::rim_nonlinear::RimNonlinear;
 use crate::solver::augmented::AugmentedLu;
 use crate::solver::bordered_banded::{BorderedLu, RingArrow};
 use crate::solver::genalpha::Kinematics;
+use crate::solver::stepper::NewtonStop;
 use crate::solver::stepper::{Coefficients, Point, PointInputs, Refactorisation};
 use nalgebra::DVector;
 use num_complex::Complex64;
@@ -176,6 +177,15 @@ fn rim_policy() -> Refactorisation {
     }
 }
 
+/// The flexible rim's Newton convergence test: the correction clause alone
+/// ([`NewtonStop::Correction`]). Its kept tangent contracts by ~1e-6 an iteration and steps at
+/// 1.0 iterations per sub-step, so the predicted-error clause saved nothing on any rim preset
+/// (measured with callgrind: identical iteration counts); where a transient takes a second
+/// iteration it made the trajectory follow the iteration count at the tolerance's level: the
+/// Linux and Windows builds of the default machine with an unbalance then agreed to 3e-12
+/// instead of to round-off (tools/win64.sh).
+const RIM_NEWTON_STOP: NewtonStop = NewtonStop::Correction;
+
 fn sim_err(time: f64, e: impl std::fmt::Display) -> SimError {
     SimError::Discard {
         time,
@@ -211,7 +221,11 @@ impl RimSim {
         let speed = SpeedModel::new(&model, inputs.excitation, reference_speed(&model.p, inputs.f_grid))
             .map_err(|e| sim_err(0.0, e))?;
         Ok(RimSim {
-            int: Integration::new(&settings, rim_policy(), State::zeros(n, 0)),
+            int: {
+                let mut int = Integration::new(&settings, rim_policy(), State::zeros(n, 0));
+                int.stepper.stop = RIM_NEWTON_STOP;
+                int
+            },
             model,
             settings,
             inputs,
