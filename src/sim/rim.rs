@@ -179,11 +179,12 @@ fn rim_policy() -> Refactorisation {
 
 /// The flexible rim's Newton convergence test: the correction clause alone
 /// ([`NewtonStop::Correction`]). Its kept tangent contracts by ~1e-6 an iteration and steps at
-/// 1.0 iterations per sub-step, so the predicted-error clause saved nothing on any rim preset
-/// (measured with callgrind: identical iteration counts); where a transient takes a second
-/// iteration it made the trajectory follow the iteration count at the tolerance's level: the
-/// Linux and Windows builds of the default machine with an unbalance then agreed to 3e-12
-/// instead of to round-off (tools/win64.sh).
+/// 1.0 iterations per sub-step, so the predicted-error clause saved nothing on the rim presets
+/// (measured with callgrind: identical iteration counts; only the reduced rim on tilting pads
+/// took 1.89 instead of 2.09 iterations per sub-step, 7 % of its instructions); where a
+/// transient takes a second iteration it made the trajectory follow the iteration count at the
+/// tolerance's level: the Linux and Windows builds of the default machine with an unbalance
+/// then agreed to 3e-12 instead of to round-off (tools/win64.sh).
 const RIM_NEWTON_STOP: NewtonStop = NewtonStop::Correction;
 
 fn sim_err(time: f64, e: impl std::fmt::Display) -> SimError {
