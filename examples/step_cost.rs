@@ -8,7 +8,8 @@
 //! The total Ir of the run divided by `steps` is the cost of one communication step (the
 //! stepper, the machine's residual and tangent, its outputs not included). It also prints the
 //! wall time of the build and of `initialize` and the stepper's sub-steps, Newton iterations
-//! and factorisations per step. A fourth argument,
+//! and factorisations per step, and a fingerprint of the state after the run (equal for two
+//! builds that compute the same results bit for bit). A fourth argument,
 //! the FMU's `resources` folder, reads the shipped tilting-pad maps instead of computing them;
 //! arguments `name=value` set parameters (e.g. `rim.reduction=1`).
 
@@ -59,6 +60,12 @@ fn main() {
         t_built * 1e3,
         (t_ready - t_built) * 1e3
     );
+    // the state after the run, bit for bit (a change that keeps results keeps this)
+    let mut w = hydrogenerator::bytes::Writer(Vec::new());
+    s.save(&mut w);
+    let mut f = hydrogenerator::bytes::Fingerprint::default();
+    f.bytes(&w.0);
+    println!("state fingerprint {:016x}", f.finish());
     if let (Some(a), Some(b)) = (before, s.stepper_stats()) {
         let n = steps as f64;
         println!(

@@ -23,7 +23,7 @@
 use super::bordered_banded::RingArrow;
 
 /// Nodes per chunk of the kernels.
-const LANES: usize = 4;
+pub const LANES: usize = 4;
 /// Band streams: D, U, L × 9 entries.
 const BAND: usize = 27;
 /// Hub streams: RH (node rows, hub columns) and HR (hub rows, node columns) × 9 entries.
@@ -180,21 +180,14 @@ impl PackedRing {
 
     /// y = A x by components.
     pub fn mul_vec(&self, x: &RingVec, y: &mut RingOut) {
-        assert!(
-            x.nr == self.nr && x.c[0].len() == self.np + 2,
-            "PackedRing::mul_vec: sizes"
-        );
+        self.mul_vec_on(x, y, Kernel::detect());
+    }
+
+    /// [`PackedRing::mul_vec`] on the kernel `k`.
+    fn mul_vec_on(&self, x: &RingVec, y: &mut RingOut, k: Kernel) {
         y.size(self.np);
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx") {
-                // SAFETY: the processor supports AVX (checked just above); the function is
-                // the portable kernel compiled with AVX enabled, no other requirement.
-                unsafe { mul_avx(self, x, y) };
-                return;
-            }
-        }
-        mul_body(self, x, y);
+        let hub = mul_fused_on([(self, x)], &mut OutSink(&mut y.c), k);
+        y.hub = hub[0];
     }
 
     /// y = A x for vectors of the ring-arrow layout (hub first), with `w` as work.
@@ -205,13 +198,97 @@ impl PackedRing {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn mul_avx(m: &PackedRing, x: &RingVec, y: &mut RingOut) {
-    mul_body(m, x, y)
+/// One value of each of the four nodes of a chunk.
+pub type Lanes = [f64; LANES];
+
+/// The products of one chunk of four nodes from [`mul_fused`]: per product, per DOF of a
+/// node, the four nodes' values.
+pub type ChunkProducts<const K: usize> = [[Lanes; 3]; K];
+
+/// Where [`mul_fused`] hands the node rows of its products, chunk by chunk.
+pub trait ChunkSink<const K: usize> {
+    /// The node rows of the chunk of four nodes from node `i0`: `lanes` of the four nodes are
+    /// real, the rest padding. Implementations should be `#[inline(always)]`, so that they are
+    /// compiled into the kernel (with its instruction set).
+    fn chunk(&mut self, i0: usize, lanes: usize, products: &ChunkProducts<K>);
 }
 
-type Lanes = [f64; LANES];
+/// A closure as a [`ChunkSink`].
+pub struct SinkFn<F>(pub F);
+
+impl<const K: usize, F: FnMut(usize, usize, &ChunkProducts<K>)> ChunkSink<K> for SinkFn<F> {
+    #[inline(always)]
+    fn chunk(&mut self, i0: usize, lanes: usize, products: &ChunkProducts<K>) {
+        (self.0)(i0, lanes, products)
+    }
+}
+
+/// The node rows of one product into the components of a [`RingOut`].
+struct OutSink<'a>(&'a mut [Vec<f64>; 3]);
+
+impl ChunkSink<1> for OutSink<'_> {
+    #[inline(always)]
+    fn chunk(&mut self, i0: usize, _lanes: usize, y: &ChunkProducts<1>) {
+        for (dst, src) in self.0.iter_mut().zip(&y[0]) {
+            dst[i0..i0 + LANES].copy_from_slice(src);
+        }
+    }
+}
+
+/// Which kernel runs the products: every lane performs the same operations in the same
+/// order on both, so that they agree bit for bit ([module doc](self)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kernel {
+    /// The portable kernel (four lanes in scalar or whatever vector code the baseline gives).
+    Portable,
+    /// The AVX kernel (x86-64 processors that have AVX).
+    #[cfg(target_arch = "x86_64")]
+    Avx,
+}
+
+impl Kernel {
+    /// The fastest kernel this processor runs.
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx") {
+                return Kernel::Avx;
+            }
+        }
+        Kernel::Portable
+    }
+}
+
+/// K products y_k = A_k x_k in one pass over the ring ([module doc](self)): per chunk of four
+/// nodes the node rows of every product are handed to `node` ([`ChunkSink::chunk`]), and
+/// the hub rows of every product are returned. Each product's arithmetic is that of
+/// [`PackedRing::mul_vec`]: the results are those of K separate products bit for bit, with
+/// each chunk of the matrices and vectors read once, while it is in the cache.
+pub fn mul_fused<const K: usize>(prods: [(&PackedRing, &RingVec); K], node: &mut impl ChunkSink<K>) -> [[f64; 3]; K] {
+    mul_fused_on(prods, node, Kernel::detect())
+}
+
+/// [`mul_fused`] on the kernel `k`.
+fn mul_fused_on<const K: usize>(
+    prods: [(&PackedRing, &RingVec); K],
+    node: &mut impl ChunkSink<K>,
+    k: Kernel,
+) -> [[f64; 3]; K] {
+    const { assert!(K >= 1 && K <= 8, "mul_fused: one to eight products") };
+    for (m, x) in &prods {
+        assert!(
+            x.nr == m.nr && x.c[0].len() == m.np + 2 && m.nr == prods[0].0.nr,
+            "mul_fused: sizes"
+        );
+    }
+    match k {
+        Kernel::Portable => fused_portable(prods, node),
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `Kernel::Avx` is only chosen when the processor supports AVX
+        // (`Kernel::detect`), the one requirement of the AVX kernel.
+        Kernel::Avx => unsafe { avx::fused(prods, node) },
+    }
+}
 
 /// x_c(i − 1), x_c(i), x_c(i + 1) of the four nodes from i (positions i … i + 5 of a
 /// [`RingVec`] component).
@@ -225,58 +302,188 @@ fn neighbours(s: &[f64]) -> [Lanes; 3] {
     ]
 }
 
-/// The kernel (written once, compiled for the baseline and for AVX).
+/// One chunk of one product, the portable kernel: the node rows into `acc`, the hub rows'
+/// partial sums into `hub_acc`.
 #[inline(always)]
-fn mul_body(m: &PackedRing, x: &RingVec, y: &mut RingOut) {
-    let chunks = m.np / LANES;
-    let has_hub = !m.hub.is_empty();
-    let mut hub_acc = [[0.0; LANES]; 3];
-    let [y0, y1, y2] = &mut y.c;
-    let (y0, y1, y2) = (&mut y0[..m.np], &mut y1[..m.np], &mut y2[..m.np]);
+fn chunk_product(m: &PackedRing, x: &RingVec, j: usize, acc: &mut [Lanes; 3], hub_acc: &mut [Lanes; 3]) {
+    let at = j * LANES;
+    let b = &m.band[j];
     let [xc0, xc1, xc2] = &x.c;
-    for j in 0..chunks {
-        let at = j * LANES;
-        let b = &m.band[j];
-        let xs = [
-            neighbours(&xc0[at..at + LANES + 2]),
-            neighbours(&xc1[at..at + LANES + 2]),
-            neighbours(&xc2[at..at + LANES + 2]),
-        ];
-        let mut acc = [[0.0; LANES]; 3];
-        for (c, [xm, x0, xp]) in xs.iter().enumerate() {
-            for (a, acc_a) in acc.iter_mut().enumerate() {
-                let e = 3 * a + c;
-                let (d, u, l) = (&b[e], &b[9 + e], &b[18 + e]);
-                for k in 0..LANES {
-                    acc_a[k] += d[k] * x0[k] + u[k] * xp[k] + l[k] * xm[k];
-                }
+    let xs = [
+        neighbours(&xc0[at..at + LANES + 2]),
+        neighbours(&xc1[at..at + LANES + 2]),
+        neighbours(&xc2[at..at + LANES + 2]),
+    ];
+    *acc = [[0.0; LANES]; 3];
+    for (c, [xm, x0, xp]) in xs.iter().enumerate() {
+        for (a, acc_a) in acc.iter_mut().enumerate() {
+            let e = 3 * a + c;
+            let (d, u, l) = (&b[e], &b[9 + e], &b[18 + e]);
+            for k in 0..LANES {
+                acc_a[k] += d[k] * x0[k] + u[k] * xp[k] + l[k] * xm[k];
             }
         }
-        if has_hub {
-            let h = &m.hub[j];
-            for (c, [_, x0, _]) in xs.iter().enumerate() {
-                let xh = x.hub[c];
-                for a in 0..3 {
-                    let e = 3 * a + c;
-                    let (rh, hr) = (&h[e], &h[9 + e]);
-                    for k in 0..LANES {
-                        acc[a][k] += rh[k] * xh;
-                        // padded nodes: HR is zero there and x finite (zero, or node 0)
-                        hub_acc[a][k] += hr[k] * x0[k];
-                    }
-                }
-            }
-        }
-        y0[at..at + LANES].copy_from_slice(&acc[0]);
-        y1[at..at + LANES].copy_from_slice(&acc[1]);
-        y2[at..at + LANES].copy_from_slice(&acc[2]);
     }
-    for a in 0..3 {
+    if !m.hub.is_empty() {
+        let h = &m.hub[j];
+        for (c, [_, x0, _]) in xs.iter().enumerate() {
+            let xh = x.hub[c];
+            for a in 0..3 {
+                let e = 3 * a + c;
+                let (rh, hr) = (&h[e], &h[9 + e]);
+                for k in 0..LANES {
+                    acc[a][k] += rh[k] * xh;
+                    // padded nodes: HR is zero there and x finite (zero, or node 0)
+                    hub_acc[a][k] += hr[k] * x0[k];
+                }
+            }
+        }
+    }
+}
+
+/// The hub rows of a product from its partial sums.
+#[inline(always)]
+fn hub_rows(m: &PackedRing, x: &RingVec, hub_acc: &[Lanes; 3]) -> [f64; 3] {
+    std::array::from_fn(|a| {
         let hh = m.hh[a];
         let own = hh[0] * x.hub[0] + hh[1] * x.hub[1] + hh[2] * x.hub[2];
         let h = hub_acc[a];
-        y.hub[a] = own + ((h[0] + h[1]) + (h[2] + h[3]));
+        own + ((h[0] + h[1]) + (h[2] + h[3]))
+    })
+}
+
+/// The products one after the other with constant indices 0 … K − 1 (a loop over them would
+/// leave the lanes unvectorised): `$body` with `$p` the product's index.
+macro_rules! each_product {
+    ($k:expr, $p:ident, $body:block) => {
+        each_product!(@ $k, $p, $body, 0 1 2 3 4 5 6 7)
+    };
+    (@ $k:expr, $p:ident, $body:block, $($i:literal)*) => {$(
+        if $i < $k {
+            let $p = $i;
+            $body
+        }
+    )*};
+}
+
+/// The portable fused kernel.
+fn fused_portable<const K: usize>(prods: [(&PackedRing, &RingVec); K], node: &mut impl ChunkSink<K>) -> [[f64; 3]; K] {
+    let (nr, np) = (prods[0].0.nr, prods[0].0.np);
+    let mut hub_acc = [[[0.0; LANES]; 3]; K];
+    let mut out = [[[0.0; LANES]; 3]; K];
+    for j in 0..np / LANES {
+        each_product!(K, p, {
+            chunk_product(prods[p].0, prods[p].1, j, &mut out[p], &mut hub_acc[p]);
+        });
+        let at = j * LANES;
+        node.chunk(at, (nr - at).min(LANES), &out);
     }
+    std::array::from_fn(|p| hub_rows(prods[p].0, prods[p].1, &hub_acc[p]))
+}
+
+/// The AVX kernel: [`chunk_product`]'s operations on four lanes at once, in its order.
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use super::{hub_rows, ChunkSink, Lanes, PackedRing, RingVec, LANES};
+    use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd};
+    use std::arch::x86_64::{_mm256_setzero_pd, _mm256_storeu_pd};
+
+    #[inline]
+    #[target_feature(enable = "avx")]
+    fn load(s: &Lanes) -> __m256d {
+        // SAFETY: `s` is four initialised f64 values; the load has no alignment requirement.
+        unsafe { _mm256_loadu_pd(s.as_ptr()) }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx")]
+    fn store(d: &mut Lanes, v: __m256d) {
+        // SAFETY: `d` is four f64 values the function may write; no alignment requirement.
+        unsafe { _mm256_storeu_pd(d.as_mut_ptr(), v) }
+    }
+
+    /// Four values of `s` from `at`.
+    #[inline]
+    #[target_feature(enable = "avx")]
+    fn load_at(s: &[f64], at: usize) -> __m256d {
+        load(s[at..at + LANES].try_into().expect("four values"))
+    }
+
+    /// One chunk of one product: the node rows, the hub rows' partial sums added to `hub_acc`.
+    #[inline]
+    #[target_feature(enable = "avx")]
+    fn chunk_product(m: &PackedRing, x: &RingVec, j: usize, hub_acc: &mut [__m256d; 3]) -> [__m256d; 3] {
+        let at = j * LANES;
+        let b = &m.band[j];
+        // x_c(i − 1), x_c(i), x_c(i + 1) of the four nodes
+        let xs: [[__m256d; 3]; 3] = [0, 1, 2].map(|c| {
+            let s = &x.c[c][at..at + LANES + 2];
+            [load_at(s, 0), load_at(s, 1), load_at(s, 2)]
+        });
+        let mut acc = [_mm256_setzero_pd(); 3];
+        for (c, [xm, x0, xp]) in xs.iter().enumerate() {
+            for (a, acc_a) in acc.iter_mut().enumerate() {
+                let e = 3 * a + c;
+                let du = _mm256_add_pd(_mm256_mul_pd(load(&b[e]), *x0), _mm256_mul_pd(load(&b[9 + e]), *xp));
+                *acc_a = _mm256_add_pd(*acc_a, _mm256_add_pd(du, _mm256_mul_pd(load(&b[18 + e]), *xm)));
+            }
+        }
+        if !m.hub.is_empty() {
+            let h = &m.hub[j];
+            for (c, [_, x0, _]) in xs.iter().enumerate() {
+                let xh = _mm256_set1_pd(x.hub[c]);
+                for a in 0..3 {
+                    let e = 3 * a + c;
+                    acc[a] = _mm256_add_pd(acc[a], _mm256_mul_pd(load(&h[e]), xh));
+                    // padded nodes: HR is zero there and x finite (zero, or node 0)
+                    hub_acc[a] = _mm256_add_pd(hub_acc[a], _mm256_mul_pd(load(&h[9 + e]), *x0));
+                }
+            }
+        }
+        acc
+    }
+
+    /// The fused kernel.
+    #[target_feature(enable = "avx")]
+    pub(super) fn fused<const K: usize>(
+        prods: [(&PackedRing, &RingVec); K],
+        node: &mut impl ChunkSink<K>,
+    ) -> [[f64; 3]; K] {
+        let (nr, np) = (prods[0].0.nr, prods[0].0.np);
+        let mut hub_acc = [[_mm256_setzero_pd(); 3]; K];
+        let mut out = [[[0.0; LANES]; 3]; K];
+        for j in 0..np / LANES {
+            each_product!(K, p, {
+                let acc = chunk_product(prods[p].0, prods[p].1, j, &mut hub_acc[p]);
+                for a in 0..3 {
+                    store(&mut out[p][a], acc[a]);
+                }
+            });
+            let at = j * LANES;
+            node.chunk(at, (nr - at).min(LANES), &out);
+        }
+        std::array::from_fn(|p| {
+            let mut h = [[0.0; LANES]; 3];
+            for a in 0..3 {
+                store(&mut h[a], hub_acc[p][a]);
+            }
+            hub_rows(prods[p].0, prods[p].1, &h)
+        })
+    }
+}
+
+/// The node part of a vector of the ring-arrow layout (length 3 + 3 n_r, hub first) by
+/// chunks of four nodes, per DOF of a node (the layout of [`ChunkProducts`]; zero beyond
+/// n_r).
+pub fn chunked_nodes(x: &[f64], nr: usize) -> Vec<[Lanes; 3]> {
+    assert_eq!(x.len(), 3 + 3 * nr, "chunked_nodes: length");
+    let mut out = vec![[[0.0; LANES]; 3]; padded(nr) / LANES];
+    for (i, n) in x[3..].chunks_exact(3).enumerate() {
+        for c in 0..3 {
+            out[i / LANES][c][i % LANES] = n[c];
+        }
+    }
+    out
 }
 
 /// A ring-arrow matrix with few entries, as its nonzero entries (row, column, value) in the
@@ -375,6 +582,46 @@ mod tests {
     }
 
     #[test]
+    fn fused_products_are_the_separate_ones_bit_for_bit() {
+        for (nr, hub) in [(13, true), (8, false), (5, true)] {
+            let (m1, mut m2) = (sample(nr, hub), sample(nr, !hub));
+            m2.d[1][(0, 2)] = std::f64::consts::E;
+            let (p1, p2) = (PackedRing::new(&m1), PackedRing::new(&m2));
+            let x = |s: f64| DVector::from_fn(3 + 3 * nr, |i, _| (i as f64 * s).sin() * 1e3);
+            let (mut xa, mut xb) = (RingVec::default(), RingVec::default());
+            xa.gather(x(0.37).as_slice(), nr);
+            xb.gather(x(0.91).as_slice(), nr);
+            let prods = [(&p1, &xa), (&p2, &xa), (&p1, &xb)];
+            let want: Vec<RingOut> = prods
+                .iter()
+                .map(|(m, x)| {
+                    let mut y = RingOut::default();
+                    m.mul_vec(x, &mut y);
+                    y
+                })
+                .collect();
+            for kernel in [Kernel::Portable, Kernel::detect()] {
+                let mut seen = vec![0; nr];
+                let sink = &mut SinkFn(|i0, lanes, y: &ChunkProducts<3>| {
+                    for k in 0..lanes {
+                        seen[i0 + k] += 1;
+                        for (p, w) in want.iter().enumerate() {
+                            for c in 0..3 {
+                                assert_eq!(y[p][c][k].to_bits(), w.node(c, i0 + k).to_bits(), "nr {nr}");
+                            }
+                        }
+                    }
+                });
+                let hub = mul_fused_on(prods, sink, kernel);
+                assert!(seen.iter().all(|s| *s == 1), "every node once");
+                for (p, w) in want.iter().enumerate() {
+                    assert_eq!(hub[p].map(f64::to_bits), w.hub.map(f64::to_bits));
+                }
+            }
+        }
+    }
+
+    #[test]
     fn both_kernels_agree_bit_for_bit() {
         let nr = 13;
         let mut m = sample(nr, true);
@@ -385,8 +632,7 @@ mod tests {
         xv.gather(x.as_slice(), nr);
         let (mut a, mut b) = (RingOut::default(), RingOut::default());
         p.mul_vec(&xv, &mut a);
-        b.size(p.np);
-        mul_body(&p, &xv, &mut b);
+        p.mul_vec_on(&xv, &mut b, Kernel::Portable);
         assert_eq!(a.hub, b.hub);
         assert_eq!(a.c, b.c);
         let want = m.mul(&x);

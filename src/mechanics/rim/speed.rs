@@ -80,7 +80,9 @@ use super::{dof, magnetic, RimError, RimModel, RimParams};
 use crate::limits;
 use crate::mechanics::electromech::{wrap_lead, SyncTorque};
 use crate::solver::bordered_banded::{BorderedLu, RingArrow, SingularError};
-use crate::solver::ring_kernel::{PackedRing, RingOut, RingVec, SparseRing};
+use crate::solver::ring_kernel::{
+    chunked_nodes, mul_fused, ChunkProducts, ChunkSink, Lanes, PackedRing, RingOut, RingVec, SparseRing, LANES,
+};
 use nalgebra::DVector;
 use num_complex::Complex64;
 
@@ -236,20 +238,73 @@ struct Packed {
     c_struct: PackedRing,
     /// K_m,1 has a few entries per node (radial springs and their hub coupling).
     k_mag1: SparseRing,
+    /// The node parts of e₀, f_c and F_m by chunks ([`chunked_nodes`]), per chunk in that
+    /// order.
+    node_loads: Vec<[[Lanes; 3]; 3]>,
 }
 
-/// The gathered vectors and the products of [`SpeedModel::residual_into`].
+/// The node rows of [`SpeedModel::residual_into`] from the fused products (M a, C v, K q,
+/// G q, G v, M̃ q), chunk by chunk: R = M a + C v + K q + Ω̇(e₀ + G q) + 2Ω G v −
+/// Ω²(f_c + M̃ q) − F_m, with M̃ q, e₀ + G q and f_c + M̃ q kept for the rotor row.
+struct RowSink<'a> {
+    r: &'a mut [f64],
+    mq: &'a mut [f64],
+    e_gu: &'a mut [f64],
+    fc_mq: &'a mut [f64],
+    consts: &'a [[[Lanes; 3]; 3]],
+    domega: f64,
+    w2: f64,
+    o2: f64,
+}
+
+impl ChunkSink<6> for RowSink<'_> {
+    #[inline(always)]
+    fn chunk(&mut self, i0: usize, lanes: usize, y: &ChunkProducts<6>) {
+        let [e0, fc, fm] = &self.consts[i0 / LANES];
+        let [ma, cv, kq, gq, gv, mq] = y;
+        // per output (R, M̃ q, e₀ + G q, f_c + M̃ q), DOF and node of the chunk
+        let mut out = [[[0.0; LANES]; 3]; 4];
+        for c in 0..3 {
+            for k in 0..LANES {
+                let e = e0[c][k] + gq[c][k];
+                let f = fc[c][k] + mq[c][k];
+                out[0][c][k] =
+                    ma[c][k] + cv[c][k] + kq[c][k] + e * self.domega + gv[c][k] * self.w2 - f * self.o2 - fm[c][k];
+                out[1][c][k] = mq[c][k];
+                out[2][c][k] = e;
+                out[3][c][k] = f;
+            }
+        }
+        // node i0 + k, DOF c is row 3 + 3(i0 + k) + c
+        let base = 3 + 3 * i0;
+        let dsts = [&mut *self.r, &mut *self.mq, &mut *self.e_gu, &mut *self.fc_mq];
+        for (dst, o) in dsts.into_iter().zip(&out) {
+            if lanes == LANES {
+                let d: &mut [f64; 3 * LANES] = (&mut dst[base..base + 3 * LANES]).try_into().expect("a chunk");
+                for k in 0..LANES {
+                    for c in 0..3 {
+                        d[3 * k + c] = o[c][k];
+                    }
+                }
+            } else {
+                for k in 0..lanes {
+                    for c in 0..3 {
+                        dst[base + 3 * k + c] = o[c][k];
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The gathered vectors of [`SpeedModel::residual_into`] and the product of
+/// [`SpeedModel::powers_with`].
 #[derive(Clone, Debug, Default)]
 struct RingWork {
     q: RingVec,
     v: RingVec,
     a: RingVec,
-    kq: RingOut,
-    gq: RingOut,
-    mq: RingOut,
     cv: RingOut,
-    gv: RingOut,
-    ma: RingOut,
 }
 
 /// Work vectors of the speed model's residual and energy functions, kept by the caller so that
@@ -384,6 +439,14 @@ impl SpeedModel {
             k: PackedRing::new(&k),
             c_struct: PackedRing::new(&c_struct),
             k_mag1: SparseRing::new(&k_mag),
+            node_loads: {
+                let (e, f, m) = (
+                    chunked_nodes(e0.as_slice(), model.nr),
+                    chunked_nodes(f_c.as_slice(), model.nr),
+                    chunked_nodes((&f_mag1 * e2).as_slice(), model.nr),
+                );
+                (0..e.len()).map(|j| [e[j], f[j], m[j]]).collect()
+            },
         };
         Ok(SpeedModel {
             nr: model.nr,
@@ -597,51 +660,36 @@ impl SpeedModel {
         ring.q.gather(q.as_slice(), nr);
         ring.v.gather(v.as_slice(), nr);
         ring.a.gather(a.as_slice(), nr);
-        pk.gyro.mul_vec(&ring.q, &mut ring.gq);
-        pk.m_cent.mul_vec(&ring.q, &mut ring.mq);
-        pk.k.mul_vec(&ring.q, &mut ring.kq);
-        pk.c_struct.mul_vec(&ring.v, &mut ring.cv);
-        pk.gyro.mul_vec(&ring.v, &mut ring.gv);
-        pk.m.mul_vec(&ring.a, &mut ring.ma);
         let (w2, o2) = (2.0 * omega, omega * omega);
-        let RingWork {
-            kq,
-            gq,
-            mq: mqr,
-            cv,
-            gv,
-            ma,
-            ..
-        } = &**ring;
-        // R = M a + C v + K q + Ω̇(e₀ + G q) + 2Ω G v − Ω²(f_c + M̃ q) − F_m, row i from the
-        // products' hub part (i < 3) or node (i − 3)/3, DOF (i − 3) % 3
-        {
-            let (mq, e_gu, fc_mq) = (
-                &mut mq.as_mut_slice()[..n],
-                &mut e_gu.as_mut_slice()[..n],
-                &mut fc_mq.as_mut_slice()[..n],
-            );
-            let (e0, f_c, f_mag) = (
-                &self.e0.as_slice()[..n],
-                &self.f_c.as_slice()[..n],
-                &self.f_mag.as_slice()[..n],
-            );
-            let mut row = |i: usize, [ma, cv, kq, gq, gv, mqi]: [f64; 6]| {
-                mq[i] = mqi;
-                e_gu[i] = e0[i] + gq;
-                fc_mq[i] = f_c[i] + mqi;
-                r[i] = ma + cv + kq + e_gu[i] * domega + gv * w2 - fc_mq[i] * o2 - f_mag[i];
-            };
-            for h in 0..3 {
-                row(h, [ma.hub[h], cv.hub[h], kq.hub[h], gq.hub[h], gv.hub[h], mqr.hub[h]]);
-            }
-            let outs = [ma, cv, kq, gq, gv, mqr];
-            for c in 0..3 {
-                let [o0, o1, o2, o3, o4, o5] = outs.map(|o| &o.c[c][..nr]);
-                for j in 0..nr {
-                    row(3 + 3 * j + c, [o0[j], o1[j], o2[j], o3[j], o4[j], o5[j]]);
-                }
-            }
+        let (rq, rv, ra) = (&ring.q, &ring.v, &ring.a);
+        // R = M a + C v + K q + Ω̇(e₀ + G q) + 2Ω G v − Ω²(f_c + M̃ q) − F_m: the six products
+        // in one pass over the ring, the node rows assembled as their chunk is done
+        // ([`RowSink`]), then the hub rows
+        let prods = [
+            (&pk.m, ra),
+            (&pk.c_struct, rv),
+            (&pk.k, rq),
+            (&pk.gyro, rq),
+            (&pk.gyro, rv),
+            (&pk.m_cent, rq),
+        ];
+        let mut sink = RowSink {
+            r: &mut *r,
+            mq: &mut mq.as_mut_slice()[..n],
+            e_gu: &mut e_gu.as_mut_slice()[..n],
+            fc_mq: &mut fc_mq.as_mut_slice()[..n],
+            consts: &pk.node_loads,
+            domega,
+            w2,
+            o2,
+        };
+        let hub = mul_fused(prods, &mut sink);
+        for h in 0..3 {
+            let [ma, cv, kq, gq, gv, mqi] = std::array::from_fn(|p| hub[p][h]);
+            mq[h] = mqi;
+            e_gu[h] = self.e0[h] + gq;
+            fc_mq[h] = self.f_c[h] + mqi;
+            r[h] = ma + cv + kq + e_gu[h] * domega + gv * w2 - fc_mq[h] * o2 - self.f_mag[h];
         }
         let c = self.bearing_c;
         let (x, y, xd, yd) = (q[dof::XI], q[dof::ETA], v[dof::XI], v[dof::ETA]);
