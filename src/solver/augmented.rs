@@ -11,13 +11,49 @@
 //! Y = A⁻¹B (k solves with the factorised A), S = D − CY (LU with partial pivoting),
 //! z = S⁻¹(r₂ − C A⁻¹r₁), x = A⁻¹r₁ − Yz.
 //!
-//! Cost: the factorisation of A plus k solves and k² dot products; per solve one solve with A
-//! and 2k vector operations — linear in the number of poles like A's own solve. Stability:
+//! Cost: the factorisation of A plus k solves and k² dot products; per solve one solve with A,
+//! the k rows of C (those with few entries by their entries alone) and k vector updates —
+//! linear in the number of poles like A's own solve. Stability:
 //! A is solved as before; S is small and pivoted. A (numerically) singular S is reported as
 //! [`SingularError`].
 
 use super::bordered_banded::{BorderedLu, RingArrow, SingularError};
 use nalgebra::{DMatrix, DVector, DVectorView, DVectorViewMut, Dyn, LU};
+
+/// A row of C: dense, or its few nonzero entries (index, value) in index order.
+#[derive(Clone, Debug)]
+enum BorderRow {
+    Dense(DVector<f64>),
+    Sparse(Vec<(usize, f64)>),
+}
+
+impl BorderRow {
+    /// Sparse when at most a quarter of the entries are nonzero (e.g. a row with the rotor
+    /// slot's entry alone).
+    fn new(c: DVector<f64>) -> Self {
+        let nonzero = c.iter().filter(|v| **v != 0.0).count();
+        if 4 * nonzero <= c.len() {
+            BorderRow::Sparse(
+                c.iter()
+                    .enumerate()
+                    .filter(|(_, v)| **v != 0.0)
+                    .map(|(i, v)| (i, *v))
+                    .collect(),
+            )
+        } else {
+            BorderRow::Dense(c)
+        }
+    }
+
+    /// cᵀx (sparse: the nonzero terms in index order, which for a single entry is the dense
+    /// sum bit for bit).
+    fn dot(&self, x: &[f64]) -> f64 {
+        match self {
+            BorderRow::Dense(c) => c.dot(&DVectorView::from_slice(x, x.len())),
+            BorderRow::Sparse(e) => e.iter().fold(0.0, |s, &(i, v)| s + v * x[i]),
+        }
+    }
+}
 
 /// The factorised bordered system.
 #[derive(Clone, Debug)]
@@ -26,7 +62,7 @@ pub struct AugmentedLu {
     /// Y = A⁻¹B, one column per extra unknown.
     y: Vec<DVector<f64>>,
     /// The rows of C.
-    c: Vec<DVector<f64>>,
+    c: Vec<BorderRow>,
     s: LU<f64, Dyn, Dyn>,
     n: usize,
 }
@@ -69,6 +105,7 @@ impl AugmentedLu {
                 pivot: u[(row, row)],
             });
         }
+        let c = c.into_iter().map(BorderRow::new).collect();
         Ok(AugmentedLu { a, y, c, s: lu, n })
     }
 
@@ -96,19 +133,19 @@ impl AugmentedLu {
         let (x1, r2) = r.split_at_mut(n);
         self.a.solve_in_place(x1);
         let mut buf = [0.0; Self::MAX_BORDER];
-        {
-            let x1v = DVectorView::from_slice(x1, n);
-            for i in 0..k {
-                buf[i] = r2[i] - self.c[i].dot(&x1v);
-            }
+        for i in 0..k {
+            buf[i] = r2[i] - self.c[i].dot(x1);
         }
         let mut rhs = DVectorViewMut::from_slice(&mut buf[..k], k);
         if k > 0 && !self.s.solve_mut(&mut rhs) {
             rhs.fill(f64::NAN);
         }
-        let mut x = DVectorViewMut::from_slice(x1, n);
+        // x − Y z column by column (the axpy of each column, vectorised over x)
         for (j, yj) in self.y.iter().enumerate() {
-            x.axpy(-rhs[j], yj, 1.0);
+            let zj = -rhs[j];
+            for (xq, yq) in x1.iter_mut().zip(yj.as_slice()) {
+                *xq = zj * yq + *xq;
+            }
         }
         r2.copy_from_slice(&buf[..k]);
     }
