@@ -424,40 +424,67 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         self.band.iter().filter(|row| row[KL].real() < 0.0).count() + self.s_sym_neg
     }
 
-    /// Forward and back substitution with the band LU, each row's terms in column order; the
-    /// rows with a full window (all but the first and last KL) in fixed-length loops.
+    /// Forward and back substitution with the band LU, each row's terms in column order.
+    /// A₁₁ is block tridiagonal in 3 × 3 blocks, and its LU without pivoting keeps the
+    /// profile: row p of L is row p of A₁₁ less multiples of earlier rows of U, whose
+    /// entries start no further left, so (by induction over p) L is zero left of A₁₁'s first
+    /// entry in the row, and U likewise right of its last (the band argument of [GVL, §4.3]
+    /// row by row). Row p = 3g + k (interior node g, DOF k) of L thus has its entries from
+    /// the first column of node g − 1 (3 + k terms, not KL) and of U up to the last column of
+    /// node g + 1 (5 − k terms); the substitutions leave the zeros out (fixed-length loops
+    /// per DOF; the first and last node's rows in general loops).
     fn band_solve(&self, x: &mut [T]) {
         let m = self.band.len();
         assert_eq!(x.len(), m, "band_solve: length");
-        for i in 0..m {
-            let row = &self.band[i];
-            let mut s = x[i];
-            if i >= KL {
-                let w: &[T; KL] = x[i - KL..i].try_into().expect("KL values");
-                for t in 0..KL {
-                    s -= row[t] * w[t];
-                }
-            } else {
-                for k in 0..i {
-                    s -= row[k + KL - i] * x[k];
-                }
+        assert_eq!(m % 3, 0, "band_solve: whole nodes");
+        /// s − Σ_t row[F + t] w[t] over the N = KL − F window values w (column order).
+        #[inline(always)]
+        fn lower<T: ComplexField<RealField = f64> + Copy, const F: usize, const N: usize>(
+            row: &[T; BW],
+            w: &[T],
+            mut s: T,
+        ) -> T {
+            let w: &[T; N] = w.try_into().expect("window");
+            for t in 0..N {
+                s -= row[F + t] * w[t];
             }
-            x[i] = s;
+            s
         }
-        for i in (0..m).rev() {
-            let row = &self.band[i];
-            let mut s = x[i];
-            if i + KL < m {
-                let w: &[T; KL] = x[i + 1..i + 1 + KL].try_into().expect("KL values");
-                for t in 0..KL {
-                    s -= row[KL + 1 + t] * w[t];
-                }
-            } else {
-                for j in (i + 1)..m {
-                    s -= row[j + KL - i] * x[j];
-                }
+        /// s − Σ_t row[KL + 1 + t] w[t] over the N window values w (column order).
+        #[inline(always)]
+        fn upper<T: ComplexField<RealField = f64> + Copy, const N: usize>(row: &[T; BW], w: &[T], mut s: T) -> T {
+            let w: &[T; N] = w.try_into().expect("window");
+            for t in 0..N {
+                s -= row[KL + 1 + t] * w[t];
             }
-            x[i] = s / row[KL];
+            s
+        }
+        let band = &self.band;
+        // forward: node 0's rows over its own columns, then each node's from node g − 1's
+        for p in 0..3.min(m) {
+            let mut s = x[p];
+            for k in 0..p {
+                s -= band[p][k + KL - p] * x[k];
+            }
+            x[p] = s;
+        }
+        for p in (3..m).step_by(3) {
+            x[p] = lower::<T, 2, 3>(&band[p], &x[p - 3..p], x[p]);
+            x[p + 1] = lower::<T, 1, 4>(&band[p + 1], &x[p - 3..p + 1], x[p + 1]);
+            x[p + 2] = lower::<T, 0, 5>(&band[p + 2], &x[p - 3..p + 2], x[p + 2]);
+        }
+        // back: the last node's rows over its own columns, then each node's to node g + 1's
+        for p in (m.saturating_sub(3)..m).rev() {
+            let mut s = x[p];
+            for j in (p + 1)..m {
+                s -= band[p][j + KL - p] * x[j];
+            }
+            x[p] = s / band[p][KL];
+        }
+        for p in (0..m.saturating_sub(3)).step_by(3).rev() {
+            x[p + 2] = upper::<T, 3>(&band[p + 2], &x[p + 3..p + 6], x[p + 2]) / band[p + 2][KL];
+            x[p + 1] = upper::<T, 4>(&band[p + 1], &x[p + 2..p + 6], x[p + 1]) / band[p + 1][KL];
+            x[p] = upper::<T, 5>(&band[p], &x[p + 1..p + 6], x[p]) / band[p][KL];
         }
     }
 
