@@ -262,18 +262,20 @@ impl ChunkSink<6> for RowSink<'_> {
     fn chunk(&mut self, i0: usize, lanes: usize, y: &ChunkProducts<6>) {
         let [e0, fc, fm] = &self.consts[i0 / LANES];
         let [ma, cv, kq, gq, gv, mq] = y;
-        // per output (R, M̃ q, e₀ + G q, f_c + M̃ q), DOF and node of the chunk
+        // per output (R, M̃ q, e₀ + G q, f_c + M̃ q), DOF and node of the chunk, four nodes at
+        // a time (each operation over the lanes, for the vector unit)
+        let add = |a: Lanes, b: Lanes| -> Lanes { std::array::from_fn(|k| a[k] + b[k]) };
+        let sub = |a: Lanes, b: Lanes| -> Lanes { std::array::from_fn(|k| a[k] - b[k]) };
+        let scale = |a: Lanes, s: f64| -> Lanes { std::array::from_fn(|k| a[k] * s) };
         let mut out = [[[0.0; LANES]; 3]; 4];
         for c in 0..3 {
-            for k in 0..LANES {
-                let e = e0[c][k] + gq[c][k];
-                let f = fc[c][k] + mq[c][k];
-                out[0][c][k] =
-                    ma[c][k] + cv[c][k] + kq[c][k] + e * self.domega + gv[c][k] * self.w2 - f * self.o2 - fm[c][k];
-                out[1][c][k] = mq[c][k];
-                out[2][c][k] = e;
-                out[3][c][k] = f;
-            }
+            let e = add(e0[c], gq[c]);
+            let f = add(fc[c], mq[c]);
+            let sum = add(add(add(ma[c], cv[c]), kq[c]), scale(e, self.domega));
+            out[0][c] = sub(sub(add(sum, scale(gv[c], self.w2)), scale(f, self.o2)), fm[c]);
+            out[1][c] = mq[c];
+            out[2][c] = e;
+            out[3][c] = f;
         }
         // node i0 + k, DOF c is row 3 + 3(i0 + k) + c
         let base = 3 + 3 * i0;
