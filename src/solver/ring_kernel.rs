@@ -409,38 +409,41 @@ mod avx {
         load(s[at..at + LANES].try_into().expect("four values"))
     }
 
-    /// One chunk of one product: the node rows, the hub rows' partial sums added to `hub_acc`.
-    #[inline]
-    #[target_feature(enable = "avx")]
-    fn chunk_product(m: &PackedRing, x: &RingVec, j: usize, hub_acc: &mut [__m256d; 3]) -> [__m256d; 3] {
-        let at = j * LANES;
-        let b = &m.band[j];
-        // x_c(i − 1), x_c(i), x_c(i + 1) of the four nodes
-        let xs: [[__m256d; 3]; 3] = [0, 1, 2].map(|c| {
-            let s = &x.c[c][at..at + LANES + 2];
-            [load_at(s, 0), load_at(s, 1), load_at(s, 2)]
-        });
-        let mut acc = [_mm256_setzero_pd(); 3];
-        for (c, [xm, x0, xp]) in xs.iter().enumerate() {
-            for (a, acc_a) in acc.iter_mut().enumerate() {
-                let e = 3 * a + c;
-                let du = _mm256_add_pd(_mm256_mul_pd(load(&b[e]), *x0), _mm256_mul_pd(load(&b[9 + e]), *xp));
-                *acc_a = _mm256_add_pd(*acc_a, _mm256_add_pd(du, _mm256_mul_pd(load(&b[18 + e]), *xm)));
-            }
-        }
-        if !m.hub.is_empty() {
-            let h = &m.hub[j];
-            for (c, [_, x0, _]) in xs.iter().enumerate() {
-                let xh = _mm256_set1_pd(x.hub[c]);
-                for a in 0..3 {
+    /// One chunk `$j` of one product `$m` `$x`: the node rows (the value), the hub rows'
+    /// partial sums added to `$hub_acc` (a macro, not a function: inlined into the kernel
+    /// with its instruction set, which `#[inline(always)]` cannot ask for).
+    macro_rules! chunk_product {
+        ($m:expr, $x:expr, $j:expr, $hub_acc:expr) => {{
+            let (m, x, j, hub_acc): (&PackedRing, &RingVec, usize, &mut [__m256d; 3]) = ($m, $x, $j, $hub_acc);
+            let at = j * LANES;
+            let b = &m.band[j];
+            // x_c(i − 1), x_c(i), x_c(i + 1) of the four nodes
+            let xs: [[__m256d; 3]; 3] = [0, 1, 2].map(|c| {
+                let s = &x.c[c][at..at + LANES + 2];
+                [load_at(s, 0), load_at(s, 1), load_at(s, 2)]
+            });
+            let mut acc = [_mm256_setzero_pd(); 3];
+            for (c, [xm, x0, xp]) in xs.iter().enumerate() {
+                for (a, acc_a) in acc.iter_mut().enumerate() {
                     let e = 3 * a + c;
-                    acc[a] = _mm256_add_pd(acc[a], _mm256_mul_pd(load(&h[e]), xh));
-                    // padded nodes: HR is zero there and x finite (zero, or node 0)
-                    hub_acc[a] = _mm256_add_pd(hub_acc[a], _mm256_mul_pd(load(&h[9 + e]), *x0));
+                    let du = _mm256_add_pd(_mm256_mul_pd(load(&b[e]), *x0), _mm256_mul_pd(load(&b[9 + e]), *xp));
+                    *acc_a = _mm256_add_pd(*acc_a, _mm256_add_pd(du, _mm256_mul_pd(load(&b[18 + e]), *xm)));
                 }
             }
-        }
-        acc
+            if !m.hub.is_empty() {
+                let h = &m.hub[j];
+                for (c, [_, x0, _]) in xs.iter().enumerate() {
+                    let xh = _mm256_set1_pd(x.hub[c]);
+                    for a in 0..3 {
+                        let e = 3 * a + c;
+                        acc[a] = _mm256_add_pd(acc[a], _mm256_mul_pd(load(&h[e]), xh));
+                        // padded nodes: HR is zero there and x finite (zero, or node 0)
+                        hub_acc[a] = _mm256_add_pd(hub_acc[a], _mm256_mul_pd(load(&h[9 + e]), *x0));
+                    }
+                }
+            }
+            acc
+        }};
     }
 
     /// The fused kernel.
@@ -454,7 +457,7 @@ mod avx {
         let mut out = [[[0.0; LANES]; 3]; K];
         for j in 0..np / LANES {
             each_product!(K, p, {
-                let acc = chunk_product(prods[p].0, prods[p].1, j, &mut hub_acc[p]);
+                let acc = chunk_product!(prods[p].0, prods[p].1, j, &mut hub_acc[p]);
                 for a in 0..3 {
                     store(&mut out[p][a], acc[a]);
                 }
