@@ -706,8 +706,11 @@ impl GroupMax {
             let (mut dm, mut xm) = (g.d[group], g.x[group]);
             for (xi, di) in x[lo..hi].iter_mut().zip(&dx[lo..hi]) {
                 *xi -= di;
-                dm = dm.max(di.abs());
-                xm = xm.max(xi.abs());
+                // max(m, |v|) as a comparison (one vector instruction): the same value as
+                // f64::max, NaN included (a NaN |v| leaves m, as f64::max does)
+                let (da, xa) = (di.abs(), xi.abs());
+                dm = if da > dm { da } else { dm };
+                xm = if xa > xm { xa } else { xm };
                 g.finite &= xi.is_finite();
             }
             g.d[group] = dm;
@@ -921,7 +924,8 @@ impl Stepper {
             ..
         } = &mut self.work;
         let p = p.as_mut().expect("sized");
-        // the parts of the intermediate point independent of the unknowns (predictors)
+        // the parts of the intermediate point independent of the unknowns (predictors), and
+        // the first iterate's point (unknowns a₁ = a₀: `set_point`'s values, in the same pass)
         let af = g.alpha_f;
         {
             let (sq, sv, sa) = (&s.x.q.as_slice()[..n], &s.x.v.as_slice()[..n], &s.x.a.as_slice()[..n]);
@@ -931,12 +935,20 @@ impl Stepper {
                 &mut am0.as_mut_slice()[..n],
                 &mut x.as_mut_slice()[..n],
             );
+            let (pq, pv, pa) = (
+                &mut p.q.as_mut_slice()[..n],
+                &mut p.v.as_mut_slice()[..n],
+                &mut p.a.as_mut_slice()[..n],
+            );
             for i in 0..n {
                 let (q0, v0, a0) = (sq[i], sv[i], sa[i]);
                 qf0[i] = q0 + (v0 * h + a0 * (h * h * (0.5 - g.beta))) * (1.0 - af);
                 vf0[i] = v0 + a0 * (h * (1.0 - g.gamma) * (1.0 - af));
                 am0[i] = a0 * g.alpha_m;
                 xs[i] = a0;
+                pq[i] = qf0[i] + a0 * c.q;
+                pv[i] = vf0[i] + a0 * c.v;
+                pa[i] = am0[i] + a0 * c.a;
             }
         }
         for i in 0..m {
@@ -947,7 +959,9 @@ impl Stepper {
         let tf = s.t + (1.0 - g.alpha_f) * h;
         let theta_f0 = s.theta + w * (1.0 - g.alpha_f) * h;
         let u = sys.inputs_at(tf);
-        let set_point = |p: &mut Point, x: &DVector<f64>| {
+        // the point at the unknowns x (`second`: its second-order part too, which the first
+        // iterate has from the predictor pass)
+        let set_point = |p: &mut Point, x: &DVector<f64>, second: bool| {
             p.t = tf;
             p.omega_ref = w;
             p.u = u;
@@ -962,11 +976,13 @@ impl Stepper {
                 &mut p.v.as_mut_slice()[..n],
                 &mut p.a.as_mut_slice()[..n],
             );
-            for i in 0..n {
-                let a1 = xs[i];
-                pq[i] = qf0[i] + a1 * c.q;
-                pv[i] = vf0[i] + a1 * c.v;
-                pa[i] = am0[i] + a1 * c.a;
+            if second {
+                for i in 0..n {
+                    let a1 = xs[i];
+                    pq[i] = qf0[i] + a1 * c.q;
+                    pv[i] = vf0[i] + a1 * c.v;
+                    pa[i] = am0[i] + a1 * c.a;
+                }
             }
             for i in 0..m {
                 let yd1 = x[n + i];
@@ -991,7 +1007,7 @@ impl Stepper {
         let mut done = false;
         let mut iterations = 0;
         for it in 1..=limits::NEWTON_MAX_ITERATIONS {
-            set_point(p, x);
+            set_point(p, x, it > 1);
             if factorise {
                 sys.factorise_residual(p, &c, r)?;
                 self.lin.valid = true;
