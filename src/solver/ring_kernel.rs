@@ -416,10 +416,15 @@ mod avx {
         ($m:expr, $x:expr, $j:expr, $hub_acc:expr) => {{
             let (m, x, j, hub_acc): (&PackedRing, &RingVec, usize, &mut [__m256d; 3]) = ($m, $x, $j, $hub_acc);
             let at = j * LANES;
-            let b = &m.band[j];
+            debug_assert!(j < m.band.len() && (m.hub.is_empty() || j < m.hub.len()));
+            // SAFETY: j < n_p/4 = band.len() (the kernel's loop; `PackedRing::new` makes one
+            // band entry per chunk)
+            let b = unsafe { m.band.get_unchecked(j) };
             // x_c(i − 1), x_c(i), x_c(i + 1) of the four nodes
             let xs: [[__m256d; 3]; 3] = [0, 1, 2].map(|c| {
-                let s = &x.c[c][at..at + LANES + 2];
+                // SAFETY: every component of x has n_p + 2 values (`RingVec::size`, sizes
+                // asserted by `mul_fused_on`) and at + 6 = 4j + 6 ≤ n_p + 2 for j < n_p/4
+                let s = unsafe { x.c[c].get_unchecked(at..at + LANES + 2) };
                 [load_at(s, 0), load_at(s, 1), load_at(s, 2)]
             });
             let mut acc = [_mm256_setzero_pd(); 3];
@@ -431,7 +436,9 @@ mod avx {
                 }
             }
             if !m.hub.is_empty() {
-                let h = &m.hub[j];
+                // SAFETY: a non-empty hub has one entry per chunk, like the band
+                // (`PackedRing::new`)
+                let h = unsafe { m.hub.get_unchecked(j) };
                 for (c, [_, x0, _]) in xs.iter().enumerate() {
                     let xh = _mm256_set1_pd(x.hub[c]);
                     for a in 0..3 {
