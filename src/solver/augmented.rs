@@ -144,7 +144,7 @@ impl AugmentedLu {
         for (j, yj) in self.y.iter().enumerate() {
             let zj = -rhs[j];
             for (xq, yq) in x1.iter_mut().zip(yj.as_slice()) {
-                *xq = zj * yq + *xq;
+                *xq += zj * yq;
             }
         }
         r2.copy_from_slice(&buf[..k]);
