@@ -529,11 +529,24 @@ impl<T: ComplexField<RealField = f64> + Copy> BorderedLu<T> {
         }
         let x2 = self.s_lu.solve(&r2).expect("Schur complement checked nonsingular");
         border.copy_from_slice(x2.as_slice());
-        // z − Y x₂ in one pass over z, each row's six terms subtracted in p order
+        // z − Y x₂ in one pass over z, each row's six terms subtracted in p order; four rows
+        // at a time (independent sums, for the vector unit)
         let (y, xs) = (self.y.as_slice(), x2.as_slice());
         let cols: [&[T]; 6] = std::array::from_fn(|p| &y[p * m..(p + 1) * m]);
         let z = &mut z[..m];
-        for q in 0..m {
+        let whole = m - m % 4;
+        for (b, zb) in z[..whole].chunks_exact_mut(4).enumerate() {
+            let q = 4 * b;
+            let mut zq: [T; 4] = zb.try_into().expect("four rows");
+            for p in 0..6 {
+                let c: &[T; 4] = cols[p][q..q + 4].try_into().expect("four rows");
+                for k in 0..4 {
+                    zq[k] -= c[k] * xs[p];
+                }
+            }
+            zb.copy_from_slice(&zq);
+        }
+        for q in whole..m {
             let mut zq = z[q];
             for p in 0..6 {
                 zq -= cols[p][q] * xs[p];
