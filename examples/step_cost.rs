@@ -10,21 +10,28 @@
 //! wall time of the build and of `initialize` and the stepper's sub-steps, Newton iterations
 //! and factorisations per step. A fourth argument,
 //! the FMU's `resources` folder, reads the shipped tilting-pad maps instead of computing them;
-//! arguments `name=value` set parameters (e.g. `rim.reduction=1`).
+//! arguments `name=value` set parameters (e.g. `rim.reduction=1`); the flag `--outputs` also
+//! reads the outputs after every communication step inside the measured loop (as an FMU's
+//! doStep and getReal do), so that their cost is counted too.
 
 use hydrogenerator::bearing::map_cache::MapContext;
 use hydrogenerator::machine::Machine;
 use hydrogenerator::sim::{self, Inputs, MachineSim};
 
 #[inline(never)]
-fn measured_steps(s: &mut dyn MachineSim, h: f64, steps: usize, inputs: &Inputs) {
+fn measured_steps(s: &mut dyn MachineSim, h: f64, steps: usize, inputs: &Inputs, outputs: bool) {
     for _ in 0..steps {
         s.step(h, inputs).expect("step");
+        if outputs {
+            std::hint::black_box(s.outputs());
+        }
     }
 }
 
 fn main() {
-    let mut args = std::env::args().skip(1);
+    let (flags, args): (Vec<String>, Vec<String>) = std::env::args().skip(1).partition(|a| a.starts_with("--"));
+    let outputs = flags.iter().any(|f| f == "--outputs");
+    let mut args = args.into_iter();
     let name = args.next().unwrap_or_else(|| "prototype".into());
     let h: f64 = args.next().map_or(1e-3, |s| s.parse().expect("h [s]"));
     let steps: usize = args.next().map_or(200, |s| s.parse().expect("steps"));
@@ -51,7 +58,7 @@ fn main() {
     }
     let before = s.stepper_stats();
     let t0 = std::time::Instant::now();
-    measured_steps(s.as_mut(), h, steps, &inputs);
+    measured_steps(s.as_mut(), h, steps, &inputs, outputs);
     let dt = t0.elapsed().as_secs_f64();
     println!(
         "{name}: {steps} steps of {h} s in {dt:.4} s ({:.2} µs per step); build {:.2} ms, initialize {:.2} ms",

@@ -338,6 +338,9 @@ impl RimSim {
     /// The outputs at the current state (the active bearing law's forces, the electrical
     /// model's quantities).
     pub fn outputs_now(&self) -> Outputs {
+        if let Some(o) = self.reduced_outputs_now() {
+            return o;
+        }
         let st = &self.int.state;
         match self.physical_qv() {
             // the reduced rim: the physical (q, q̇) reconstructed at the communication point

@@ -226,7 +226,7 @@ fn gap_iter_in<'a, P: AsRef<[PoleDirection]> + 'a>(
 /// The gap of pole j and its stator-frame angle from the eccentricity `e` on the rotating
 /// axes, the hub displacement and the radial displacement of the pole's node.
 #[inline]
-fn gap_of(
+pub fn gap_of(
     p: &RimParams,
     pole: PoleDirection,
     j: usize,

@@ -679,7 +679,16 @@ pub struct OpsWork {
 }
 
 impl OpsWork {
+    #[inline]
     fn size(&mut self, k: usize, np: usize) {
+        if self.gu.len() == k && self.w.len() == np {
+            return;
+        }
+        self.resize(k, np);
+    }
+
+    #[cold]
+    fn resize(&mut self, k: usize, np: usize) {
         for v in [
             &mut self.gu,
             &mut self.mq,
@@ -962,10 +971,19 @@ impl ReducedOps {
                 -o2
             }
         };
-        for i in 0..k {
-            w.e_gu[i] = self.e0[i] + w.gu[i];
-            w.fc_mq[i] = self.fc[i] + w.mq[i];
-            r[i] += w.e_gu[i] * domega + w.t[i] * w2 + w.mq[i] * dm - self.fc[i] * o2 - self.fmag[i];
+        {
+            let (e0, fc, fmag) = (
+                &self.e0.as_slice()[..k],
+                &self.fc.as_slice()[..k],
+                &self.fmag.as_slice()[..k],
+            );
+            let (gu, mq, t) = (&w.gu[..k], &w.mq[..k], &w.t[..k]);
+            let (e_gu, fc_mq) = (&mut w.e_gu[..k], &mut w.fc_mq[..k]);
+            for i in 0..k {
+                e_gu[i] = e0[i] + gu[i];
+                fc_mq[i] = fc[i] + mq[i];
+                r[i] += e_gu[i] * domega + t[i] * w2 + mq[i] * dm - fc[i] * o2 - fmag[i];
+            }
         }
         let c = speed.bearing_c;
         let (x, y, xd, yd) = (z[dof::XI], z[dof::ETA], zd[dof::XI], zd[dof::ETA]);
@@ -987,8 +1005,9 @@ impl ReducedOps {
                     // F_t,j = −(a + b(w_j − w̄))/R_p: the load −(a/R_p)Σb_j − (b/R_p)(Pz − w̄Σb_j)
                     let (a, b) = (e.torque / np as f64, e.stiffness / rp);
                     self.t.pf.mul(z, &mut w.t, false);
+                    let (ls, t) = (&self.load_sum.as_slice()[..k], &w.t[..k]);
                     for i in 0..k {
-                        r[i] += (a * self.load_sum[i] + b * (w.t[i] - e.w_mean * self.load_sum[i])) / rp;
+                        r[i] += (a * ls[i] + b * (t[i] - e.w_mean * ls[i])) / rp;
                     }
                     let sum_w = dot(self.face_sum.as_slice(), z);
                     tau -= np as f64 * a + b * (sum_w - np as f64 * e.w_mean);

@@ -178,7 +178,7 @@ impl RimSim {
     }
 
     /// [`RimSim::drive_from`], for the forces only with `forces` ([`RimSim::coupling_from`]).
-    fn drive_from_with(
+    pub(super) fn drive_from_with(
         &self,
         w_mean: f64,
         psi: f64,

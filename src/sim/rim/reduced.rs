@@ -68,6 +68,8 @@ pub(crate) struct Reduction {
     /// coordinate the largest |radial row| over the poles: the gap check's cheap bound.
     static_gap: f64,
     radial_bound: Vec<f64>,
+    /// |e_s|, the stator's eccentricity.
+    stator_offset: f64,
     /// The mechanical block of the tangent (k × k).
     jm: DMatrix<f64>,
     /// The factorised bordered tangent (column-major, `dim` × `dim`, 0: none), its pivots,
@@ -82,6 +84,13 @@ pub(crate) struct Reduction {
     piv: Vec<usize>,
     dim: usize,
     rhs: Vec<f64>,
+    /// The rows of T of the outputs read off the ring (k each, zero on the hub columns): the
+    /// mean radial displacement (1/n_r) Σ_i u_i, the n = 2 sums Σ_i u_i cos 2θ_i and
+    /// Σ_i u_i sin 2θ_i (θ_i = −2πi/n_r), the probe pole node's u and v.
+    out_rows: [Vec<f64>; 5],
+    /// [`RimBasis::radial`] over [`RimBasis::faces`] (2n_p × k): every pole's radial
+    /// displacement and face of the outputs by one product.
+    pole_rows: Dense,
     /// The hub block of the tilting-pad film's tangent.
     hub_tangent: Option<RingArrow<f64>>,
     /// The tilting-pad films' generalised force of a residual (kept: no allocation in a step).
@@ -95,9 +104,36 @@ impl Reduction {
         let stator: f64 = p.shapes.stator.iter().map(|&(_, a, b)| a.hypot(b)).sum();
         let rotor = (0..np).map(|j| p.shapes.rotor(j)).fold(0.0, f64::max);
         let radial_bound = (0..k).map(|i| basis.radial.column(i).amax()).collect();
+        let nr = (n - 3) / 3;
+        let row_of = |w: &dyn Fn(usize) -> Option<f64>, dofs: &dyn Fn(usize) -> usize| {
+            let mut f = vec![0.0; n];
+            for i in 0..nr {
+                if let Some(x) = w(i) {
+                    f[dofs(i)] += x;
+                }
+            }
+            let mut out = vec![0.0; k];
+            basis.restrict(&f, &mut out);
+            out
+        };
+        let angle = |i: usize| -2.0 * 2.0 * std::f64::consts::PI * i as f64 / nr as f64;
+        let probe = p.pole_node(p.probe_pole);
+        let out_rows = [
+            row_of(&|_| Some(1.0 / nr as f64), &dof::u),
+            row_of(&|i| Some(angle(i).cos()), &dof::u),
+            row_of(&|i| Some(angle(i).sin()), &dof::u),
+            row_of(&|i| (i == probe).then_some(1.0), &dof::u),
+            row_of(&|i| (i == probe).then_some(1.0), &dof::v),
+        ];
+        let mut pole_rows = DMatrix::zeros(2 * np, k);
+        pole_rows.rows_mut(0, np).copy_from(&basis.radial);
+        pole_rows.rows_mut(np, np).copy_from(&basis.faces);
         Reduction {
+            out_rows,
+            pole_rows: Dense::new(&pole_rows),
             static_gap: p.stator_radius - stator - p.pole_face_radius - rotor,
             radial_bound,
+            stator_offset: p.eccentricity[0].hypot(p.eccentricity[1]),
             active: false,
             ops: None,
             galerkin: false,
@@ -368,7 +404,8 @@ fn reduced_powers(sim: &RimSim, red: &mut Reduction, s: &State) -> (Powers, (f64
     let ops = ops.as_deref().expect("refreshed");
     let z = &s.x;
     let u = sim.path.at_time(s.t);
-    let (d, c) = sim.drive_from(basis.face_mean.dot(&z.q), z.q[SLOT], z.v[SLOT], &s.y, &u);
+    // the forces' drive (the coupling's values without the Jacobian only a tangent needs)
+    let (d, c) = sim.drive_from_with(basis.face_mean.dot(&z.q), z.q[SLOT], z.v[SLOT], &s.y, &u, true);
     let mut pw = ops.powers(&sim.speed, z.q.as_slice(), z.v.as_slice(), &d, work);
     if let Some(nl) = sim.active_nonlinear() {
         // the film acts on the hub, whose coordinates z shares with the physical state
@@ -389,10 +426,11 @@ fn reduced_admissible(sim: &RimSim, red: &mut Reduction, s: &State) -> Result<()
     // every gap is at least the static bound less |e_s| + |h| + max_j |u_j| (the rows' bound):
     // the pole rows are formed only when that bound does not keep the gaps open
     let ring = z
+        .as_slice()
         .iter()
         .zip(&red.radial_bound)
         .fold(0.0, |acc, (x, b)| acc + x.abs() * b);
-    let bound = red.static_gap - p.eccentricity[0].hypot(p.eccentricity[1]) - z[dof::XI].hypot(z[dof::ETA]) - ring;
+    let bound = red.static_gap - red.stator_offset - z[dof::XI].hypot(z[dof::ETA]) - ring;
     let closed = if bound > 1e-6 * p.air_gap() {
         None
     } else {
@@ -410,6 +448,106 @@ fn reduced_admissible(sim: &RimSim, red: &mut Reduction, s: &State) -> Result<()
         Some(nl) => nl.check_range(z, Dynamics::reference_speed(sim) + s.x.v[SLOT]),
         None => Ok(()),
     }
+}
+
+/// The outputs of the flexible rim (`rim_outputs` of the physical state T z, to round-off)
+/// read off the reduced state `s` directly: the hub's and the rotor's outputs from their
+/// coordinates (physical in z), each pole's gap and face through its rows of T, the ring's
+/// expansion, ovality and probe through the output rows ([`Reduction`]) — the ring is never
+/// reconstructed.
+fn reduced_outputs(sim: &RimSim, red: &Reduction, s: &State) -> Outputs {
+    let (model, speed, poles) = (&sim.model, &sim.speed, &sim.work.poles[..]);
+    let p = &model.p;
+    let (z, zd, angle) = (s.x.q.as_slice(), s.x.v.as_slice(), s.theta);
+    let u = sim.path.at_time(s.t);
+    let w_mean = red.mean_face(&s.x.q);
+    // the forces' drive (the coupling's values without the Jacobian only a tangent needs)
+    let (d, c) = sim.drive_from_with(w_mean, z[SLOT], zd[SLOT], &s.y, &u, true);
+    let field = sim.field_of(&d);
+    let omega = d.omega_s + zd[SLOT];
+    let (cs, sn) = (angle.cos(), angle.sin());
+    let rot = |a: f64, b: f64| (cs * a - sn * b, sn * a + cs * b);
+    let (xb, yb) = rot(z[dof::XI], z[dof::ETA]);
+    // stator-frame hub velocity R(Θ)(ḣ + Ω S h)
+    let (vx, vy) = rot(zd[dof::XI] - omega * z[dof::ETA], zd[dof::ETA] + omega * z[dof::XI]);
+    // the tangential force of pole j from its face w_j (and rate) as the speed model's law
+    let rp = speed.face_radius;
+    let np = p.pole_count;
+    let law = speed.has_tangential(&d).then_some(d.electrical);
+    let psi = wrap_lead(z[SLOT], speed.pole_law.pole_pairs);
+    // every pole's radial displacement u_j and face w_j (and the faces' rates ẇ_j with Paper
+    // B's law) by one product with the pole rows (an output's allocation, not a step's)
+    let (mut rows, mut rates) = (vec![0.0; 2 * np], Vec::new());
+    if matches!(law, Some(None)) {
+        rates.resize(2 * np, 0.0);
+        red.pole_rows.mul2(z, zd, &mut rows, &mut rates);
+    } else {
+        red.pole_rows.mul(z, &mut rows, false);
+    }
+    let (u_pole, faces) = rows.split_at(np);
+    let tangential = |j: usize| -> f64 {
+        match law {
+            None => 0.0,
+            Some(Some(e)) => -(e.torque / np as f64 + e.stiffness / rp * (faces[j] - e.w_mean)) / rp,
+            Some(None) => {
+                -speed
+                    .pole_law
+                    .torque(psi + faces[j] / rp, zd[SLOT] + rates[np + j] / rp)
+                    / rp
+            }
+        }
+    };
+    let (mut fx, mut fy, mut sum_t) = (0.0, 0.0, 0.0);
+    let (mut gmin, mut amin) = (f64::INFINITY, 0.0);
+    let e = magnetic::rotating_eccentricity(p, angle);
+    for (j, (pole, &u_j)) in poles.iter().zip(u_pole).enumerate() {
+        let (gap, at) = magnetic::gap_of(p, *pole, j, e, [z[dof::XI], z[dof::ETA]], u_j, angle);
+        let er = pole.er;
+        let et = [-er[1], er[0]];
+        let fr = magnetic::radial_force(p, gap, field);
+        let ft = tangential(j);
+        fx += fr * er[0] + ft * et[0];
+        fy += fr * er[1] + ft * et[1];
+        sum_t += ft;
+        if gap < gmin {
+            (gmin, amin) = (gap, at);
+        }
+    }
+    let (ux, uy) = rot(fx, fy);
+    let [expansion, ov_re, ov_im, probe_u, probe_v] = red.out_rows.each_ref().map(|r| dot(r, z));
+    let nr = (red.basis.n - 3) / 3;
+    let lead = wrap_lead(z[SLOT], np as f64 / 2.0);
+    let t_el = -p.pole_face_radius * sum_t;
+    let pp = speed.pole_law.pole_pairs;
+    let mut o = Outputs {
+        shaft_x: xb + p.eccentricity[0],
+        shaft_y: yb + p.eccentricity[1],
+        speed: omega,
+        angle,
+        load_angle: pp * (wrap_lead(z[SLOT], pp) + w_mean / rp),
+        bearing_fx: -p.bearing_k * xb - p.bearing_c * vx,
+        bearing_fy: -p.bearing_k * yb - p.bearing_c * vy,
+        ump_fx: ux,
+        ump_fy: uy,
+        airgap_min: gmin,
+        airgap_min_angle: amin,
+        rim_expansion: expansion,
+        rim_ovality: 2.0 * ov_re.hypot(ov_im) / nr as f64,
+        pole_dr: probe_u,
+        // relative to the stator field: hub-relative v plus the hub's lead R ψ (one pole pitch)
+        pole_dalpha: probe_v + p.rim_radius * lead,
+        t_el,
+        p_el: t_el * omega,
+        ..Outputs::default()
+    };
+    if let Some(nl) = sim.active_nonlinear() {
+        // the films act on the hub, whose coordinates z shares with the physical state
+        nl.patch_outputs(&s.x.q, &s.x.v, angle, omega, &mut o);
+    }
+    if let (Some(el), Some(c)) = (&sim.elec, &c) {
+        o.set_electrical(&el.machine.outputs(&[s.y[0], s.y[1], s.y[2]], c));
+    }
+    o
 }
 
 impl Reduced<'_> {
@@ -555,7 +693,9 @@ impl Dynamics for Reduced<'_> {
         let sim = &*self.sim;
         if by_operators(self.red) {
             let red = &mut *self.red;
-            let (d, c) = sim.drive_from(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &PathAt::decode(&p.u));
+            // the forces' drive (the coupling's values without the Jacobian only a tangent needs)
+            let u = PathAt::decode(&p.u);
+            let (d, c) = sim.drive_from_with(red.mean_face(&p.q), p.q[SLOT], p.v[SLOT], &p.y, &u, true);
             let ops = red.ops.as_deref().expect("operators");
             ops.residual_into(
                 &sim.speed,
@@ -727,6 +867,13 @@ impl RimSim {
             }
             _ => self.int.save(w),
         }
+    }
+
+    /// The outputs of a reduced rim's state from its reduced coordinates ([`reduced_outputs`];
+    /// `None`: the state is physical).
+    pub(super) fn reduced_outputs_now(&self) -> Option<Outputs> {
+        let r = self.reduction.as_ref().filter(|r| r.active)?;
+        Some(reduced_outputs(self, r, &self.int.state))
     }
 
     /// The physical displacements and rates (T z, T ż) of a reduced rim's state (`None`: the
@@ -933,6 +1080,60 @@ mod tests {
     #[test]
     fn operators_tangent_is_the_projected_tangent_tilting_pad() {
         tangents_agree("prototype_tilting_pad");
+    }
+
+    /// The outputs read off the reduced coordinates are those of the reconstructed physical
+    /// state T z (`rim_outputs`) to round-off, every one of them: with the salient-pole drive
+    /// and an eccentric stator (prototype), Paper B's torque law (paper_b), the Maxwell
+    /// pole law and the tilting-pad films (prototype_tilting_pad).
+    #[test]
+    fn reduced_outputs_are_the_outputs_of_the_physical_state() {
+        use crate::sim::outputs::OUTPUTS;
+        for (preset, extra) in [
+            ("prototype", &[("stator.eccentricity_x", 1e-3)][..]),
+            ("paper_b", &[("stator.eccentricity_x", 1e-3)][..]),
+            ("prototype", &[("magnetic.model", 1.0)][..]),
+            ("prototype_tilting_pad", &[][..]),
+        ] {
+            let m = crate::machine::Machine::load(preset, None).unwrap();
+            let mut v = m.resolved_values();
+            for (k, x) in extra.iter().chain(&[
+                ("rim.reduction", 1.0),
+                ("unbalance.mass", 300.0),
+                ("unbalance.radius", 4.0),
+            ]) {
+                v.set(k, *x);
+            }
+            let mut s = build_rim(&m, &v, SolverSettings::from_values(&v).unwrap()).unwrap();
+            let inputs = Inputs {
+                t_hyd: 5e6,
+                ..Inputs::DEFAULT
+            };
+            s.initialize(0.0, &inputs).unwrap();
+            let mut checked = 0;
+            for step in 0..30 {
+                s.step(1e-3, &inputs).unwrap();
+                if step % 10 != 9 {
+                    continue;
+                }
+                let fast = s.reduced_outputs_now().expect("reduced state");
+                let (q, qd) = s.physical_qv().unwrap();
+                let st = &s.int.state;
+                let full = s.outputs_at_state(&q, &qd, &st.y, st.theta, st.t);
+                for o in OUTPUTS {
+                    let (a, b) = ((o.get)(&fast), (o.get)(&full));
+                    // lengths to 1e-15 m, the rest relative to their value
+                    assert!(
+                        (a - b).abs() <= 1e-9 * b.abs() + 1e-15,
+                        "{preset}: {} {a:e} against {b:e}",
+                        o.name
+                    );
+                    checked += 1;
+                }
+                assert_eq!(fast.airgap_min_angle, full.airgap_min_angle, "{preset}: the same pole");
+            }
+            assert!(checked > 0);
+        }
     }
 
     /// The in-place LU solves a dense system to round-off.
