@@ -442,6 +442,7 @@ macro_rules! kernel {
             $body($($arg),*)
         }
 
+        $(#[$doc])*
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx")]
         unsafe fn $avx($($arg: $ty),*) $(-> $ret)? {
@@ -659,6 +660,51 @@ fn dense_mul2_body(a: &Dense, x: &[f64], w: &[f64], y: &mut [f64], u: &mut [f64]
         let (s, t) = block2::<4>(a, r0, x, w);
         put(y, r0, &s, false);
         put(u, r0, &t, false);
+    }
+}
+
+kernel!(
+    /// [`ReducedOps::residual_into`].
+    #[allow(clippy::too_many_arguments)]
+    residual_kernel, residual_kernel_avx, residual_body, (ops: &ReducedOps, speed: &SpeedModel, z: &[f64], zd: &[f64], zdd: &[f64], theta: f64, d: &super::speed::Drive, r: &mut [f64], w: &mut OpsWork)
+);
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn residual_body(
+    ops: &ReducedOps,
+    speed: &SpeedModel,
+    z: &[f64],
+    zd: &[f64],
+    zdd: &[f64],
+    theta: f64,
+    d: &super::speed::Drive,
+    r: &mut [f64],
+    w: &mut OpsWork,
+) {
+    ops.residual_terms(speed, z, zd, zdd, theta, d, r, w);
+}
+
+/// The element-wise part of [`ReducedOps::residual_into`]: e + Gz, f_c + M̃z into `e_gu`,
+/// `fc_mq`, and r += (e + Gz)Ω̇ + 2Ω Gż + (Ω_ref² − Ω²)M̃z − Ω² f_c − F_m (`c` = (Ω̇, 2Ω,
+/// Ω_ref² − Ω², Ω²)); its own function, so that its slices are known apart and the loop runs
+/// on vectors.
+#[inline(always)]
+fn combine(
+    [e0, fc, fmag]: [&[f64]; 3],
+    [gu, mq, t]: [&[f64]; 3],
+    [domega, w2, dm, o2]: [f64; 4],
+    e_gu: &mut [f64],
+    fc_mq: &mut [f64],
+    r: &mut [f64],
+) {
+    let k = r.len();
+    let (e0, fc, fmag, gu, mq, t) = (&e0[..k], &fc[..k], &fmag[..k], &gu[..k], &mq[..k], &t[..k]);
+    let (e_gu, fc_mq) = (&mut e_gu[..k], &mut fc_mq[..k]);
+    for i in 0..k {
+        e_gu[i] = e0[i] + gu[i];
+        fc_mq[i] = fc[i] + mq[i];
+        r[i] += e_gu[i] * domega + t[i] * w2 + mq[i] * dm - fc[i] * o2 - fmag[i];
     }
 }
 
@@ -935,8 +981,27 @@ impl ReducedOps {
     /// Tᵀ R(Tz, Tż, Tz̈) of [`SpeedModel::residual`] (with the shape loads) at hub angle Θ and
     /// drive `d` into `r` (length k), term by term in the reduced coordinates; no allocation
     /// once `w` is sized.
+    /// (Its element-wise loops and sums compiled with AVX where the processor has it: the same
+    /// operations lane by lane, bit for bit the baseline's.)
     #[allow(clippy::too_many_arguments)]
     pub fn residual_into(
+        &self,
+        speed: &SpeedModel,
+        z: &[f64],
+        zd: &[f64],
+        zdd: &[f64],
+        theta: f64,
+        d: &super::speed::Drive,
+        r: &mut [f64],
+        w: &mut OpsWork,
+    ) {
+        residual_kernel(self, speed, z, zd, zdd, theta, d, r, w);
+    }
+
+    /// [`ReducedOps::residual_into`]'s terms.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn residual_terms(
         &self,
         speed: &SpeedModel,
         z: &[f64],
@@ -954,7 +1019,10 @@ impl ReducedOps {
         let r = &mut r[..k];
         let omega = d.omega_s + zd[SLOT];
         let domega = zdd[SLOT];
-        self.t.g.mul2(z, zd, &mut w.gu, &mut w.t);
+        // two passes: for k ≤ 48 each keeps every row's sum in registers, cheaper than the
+        // blocked pass of `mul2` (the same sums, bit for bit)
+        self.t.g.mul(z, &mut w.gu, false);
+        self.t.g.mul(zd, &mut w.t, false);
         self.t.mc.mul(z, &mut w.mq, false);
         let (w2, o2) = (2.0 * omega, omega * omega);
         // K z − Ω²(f_c + M̃z) = K_ref z + (Ω_ref² − Ω²) M̃z − Ω² f_c on the bordered forms
@@ -971,20 +1039,14 @@ impl ReducedOps {
                 -o2
             }
         };
-        {
-            let (e0, fc, fmag) = (
-                &self.e0.as_slice()[..k],
-                &self.fc.as_slice()[..k],
-                &self.fmag.as_slice()[..k],
-            );
-            let (gu, mq, t) = (&w.gu[..k], &w.mq[..k], &w.t[..k]);
-            let (e_gu, fc_mq) = (&mut w.e_gu[..k], &mut w.fc_mq[..k]);
-            for i in 0..k {
-                e_gu[i] = e0[i] + gu[i];
-                fc_mq[i] = fc[i] + mq[i];
-                r[i] += e_gu[i] * domega + t[i] * w2 + mq[i] * dm - fc[i] * o2 - fmag[i];
-            }
-        }
+        combine(
+            [self.e0.as_slice(), self.fc.as_slice(), self.fmag.as_slice()],
+            [&w.gu, &w.mq, &w.t],
+            [domega, w2, dm, o2],
+            &mut w.e_gu,
+            &mut w.fc_mq,
+            r,
+        );
         let c = speed.bearing_c;
         let (x, y, xd, yd) = (z[dof::XI], z[dof::ETA], zd[dof::XI], zd[dof::ETA]);
         r[dof::XI] += c * (xd - omega * y);

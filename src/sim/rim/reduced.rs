@@ -721,8 +721,8 @@ impl Dynamics for Reduced<'_> {
                 Some(&mut out.as_mut_slice()[..k]),
                 None,
             )?;
-            if let Some(c) = c {
-                RimSim::electrical_rows(out, k, &p.yd, &c);
+            if let Some(c) = &c {
+                RimSim::electrical_rows(out, k, &p.yd, c);
             }
             return Ok(());
         }
