@@ -169,6 +169,21 @@ impl RimNonlinear {
             .map(move |b| b.evaluate([e[0], e[1]], [ed[0], ed[1]], omega))
     }
 
+    /// ΣF of the films in the stator frame for the rotating-frame hub state: the sum of the
+    /// forces of [`RimNonlinear::bearing_states`], to the bit, from
+    /// [`JournalForce::evaluate_force`] (no tangent: a residual or a power needs none).
+    fn film_force_sum(&self, q: &[f64], v: &[f64], theta: f64, omega: f64) -> Vector2<f64> {
+        let r = rot(theta);
+        let h = Vector2::new(q[dof::XI], q[dof::ETA]);
+        let hd = Vector2::new(v[dof::XI], v[dof::ETA]);
+        let e = r * h;
+        let ed = r * (hd + S * h * omega);
+        self.bearings.iter().fold(Vector2::zeros(), |acc, b| {
+            let (f, _) = b.evaluate_force([e[0], e[1]], [ed[0], ed[1]], omega);
+            acc + Vector2::new(f[0], f[1])
+        })
+    }
+
     /// Pad forces of bearing `i` for the rotating-frame hub state q at hub angle Θ, speed Ω
     /// (the journal displacement in the stator e = R(Θ)h; [`JournalForce::pad_forces`]).
     pub fn pad_forces(&self, i: usize, q: &DVector<f64>, theta: f64, omega: f64, out: &mut Vec<f64>) {
@@ -305,7 +320,7 @@ impl RimNonlinear {
         if r.len() != q.len() {
             *r = DVector::zeros(q.len());
         }
-        r.fill(0.0);
+        r.as_mut_slice().fill(0.0);
         let slot = dof::TWIST;
         let hub = [dof::XI, dof::ETA];
         if !self.bearings.is_empty() {
@@ -315,10 +330,15 @@ impl RimNonlinear {
             let w = Vector2::new(v[dof::XI], v[dof::ETA]) + sh * omega;
             let (kb, cb) = (p.bearing_k, p.bearing_c);
             let (mut f, mut de, mut dv) = (Vector2::zeros(), Matrix2::zeros(), Matrix2::zeros());
-            for st in self.bearing_states_iter(q.as_slice(), v.as_slice(), theta, omega) {
-                f += Vector2::new(st.force[0], st.force[1]);
-                de += st.dfde;
-                dv += st.dfdv;
+            if tangent.is_some() {
+                for st in self.bearing_states_iter(q.as_slice(), v.as_slice(), theta, omega) {
+                    f += Vector2::new(st.force[0], st.force[1]);
+                    de += st.dfde;
+                    dv += st.dfdv;
+                }
+            } else {
+                // a residual alone: the films' forces without their tangent (the same bits)
+                f = self.film_force_sum(q.as_slice(), v.as_slice(), theta, omega);
             }
             let qh = rt.transpose() * f;
             let rb = qh + h * kb + w * cb;
@@ -417,9 +437,7 @@ impl RimNonlinear {
         }
         let h = Vector2::new(q[dof::XI], q[dof::ETA]);
         let w = Vector2::new(v[dof::XI], v[dof::ETA]) + S * h * omega;
-        let f = self
-            .bearing_states_iter(q.as_slice(), v.as_slice(), theta, omega)
-            .fold(Vector2::zeros(), |acc, st| acc + Vector2::new(st.force[0], st.force[1]));
+        let f = self.film_force_sum(q.as_slice(), v.as_slice(), theta, omega);
         let rb = rot(theta).transpose() * f + h * p.bearing_k + w * p.bearing_c;
         rb.dot(&w)
     }
