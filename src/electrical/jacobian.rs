@@ -7,6 +7,7 @@
 //! (module doc of [`super::model`]), so ω enters only T_e = P_gap/ω.
 
 use super::model::{Drive, SalientPole, State, EQ_P, N_STATES, PSI_KD, PSI_Q_PP, SPEED_FLOOR};
+use super::network::Currents;
 
 /// The partial derivatives at one (state, drive). Row k of `f_x` is ∂f_k/∂x.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -70,7 +71,11 @@ impl SalientPole {
     /// ∂T_el/∂δ alone, computed as [`SalientPole::jacobian`] computes it (the same value to
     /// the bit): the one derivative the equations of motion of the rim take from the model.
     pub fn torque_delta(&self, x: &State, d: &Drive) -> f64 {
-        let c = self.currents(x, d);
+        self.torque_delta_with(x, d, &self.currents(x, d))
+    }
+
+    /// [`SalientPole::torque_delta`] with the currents `c` at (x, d) already known.
+    pub fn torque_delta_with(&self, x: &State, d: &Drive, c: &Currents) -> f64 {
         let omega = d.omega.max(SPEED_FLOOR);
         self.directional(x, [c.i_d, c.i_q], [0.0; N_STATES], c.di_ddelta).p_gap / omega
     }

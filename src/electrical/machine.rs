@@ -68,6 +68,17 @@ pub struct Coupling {
     pub pull_x: State,
 }
 
+/// What a residual takes from the electrical side ([`ElectricalMachine::forces`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Forces {
+    /// ẋ = f(x, δ, E_fd, V_grid) [pu/s].
+    pub dx: State,
+    /// T_el [N m].
+    pub torque: f64,
+    /// The radial pull's factor s = |ψ_ag|² (0 unmagnetised).
+    pub pull: f64,
+}
+
 impl ElectricalMachine {
     /// The model's drive for the terminal inputs.
     pub fn drive(&self, t: &Terminal) -> Drive {
@@ -108,19 +119,34 @@ impl ElectricalMachine {
     /// a tangent.
     pub fn couple_forces(&self, x: &State, t: &Terminal) -> Coupling {
         let drive = self.drive(t);
-        let eval = self.model.eval(x, &drive);
+        // the currents once, for the evaluation and ∂T_el/∂δ
+        let currents = self.model.currents(x, &drive);
+        let eval = self.model.eval_with(x, &drive, [currents.i_d, currents.i_q]);
         let tb = self.bases.torque();
         Coupling {
             drive,
             eval,
             torque: tb * eval.torque,
-            torque_delta: tb * self.model.torque_delta(x, &drive),
+            torque_delta: tb * self.model.torque_delta_with(x, &drive, &currents),
             torque_speed: 0.0,
             torque_x: [0.0; 3],
             pull: super::pull_factor(t.excitation, eval.flux_sq),
             pull_delta: 0.0,
             pull_x: [0.0; 3],
             jacobian: Default::default(),
+        }
+    }
+
+    /// The residual's values alone at state x and inputs t: the state derivative, T_el and
+    /// the pull factor s of [`ElectricalMachine::couple`] (the same bits), no derivative — one
+    /// sine and cosine of δ and one solution of the stator network.
+    pub fn forces(&self, x: &State, t: &Terminal) -> Forces {
+        let drive = self.drive(t);
+        let eval = self.model.eval(x, &drive);
+        Forces {
+            dx: eval.dx,
+            torque: self.bases.torque() * eval.torque,
+            pull: super::pull_factor(t.excitation, eval.flux_sq),
         }
     }
 

@@ -40,7 +40,7 @@ pub mod steady;
 
 pub use jacobian::Jacobian;
 pub use linear::SwingAnalysis;
-pub use machine::{Coupling, ElectricalMachine, Linearisation, Terminal};
+pub use machine::{Coupling, ElectricalMachine, Forces, Linearisation, Terminal};
 pub use model::{Drive, Eval, SalientPole, State, Stator};
 pub use outputs::{ElectricalOutputs, Powers};
 pub use params::{Bases, SalientPoleParams};

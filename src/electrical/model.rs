@@ -102,6 +102,8 @@ pub struct SalientPole {
     pub gd1: f64,
     /// γ_d2 = (x'_d − x''_d)/(x'_d − x_l)².
     pub gd2: f64,
+    /// A⁻¹ of the stator-network system ([`super::network`]), formed once.
+    pub(super) network_inv: [[f64; 2]; 2],
 }
 
 /// Everything the model computes at one (state, drive).
@@ -134,6 +136,7 @@ impl SalientPole {
             sat: QuadraticSaturation::from_points(p.s_1_0, p.s_1_2),
             gd1: (p.x_d_pp - p.x_l) / dl,
             gd2: (p.x_d_p - p.x_d_pp) / (dl * dl),
+            network_inv: super::network::network_inverse(&p),
         })
     }
 
@@ -150,9 +153,15 @@ impl SalientPole {
 
     /// The state derivative, stator quantities, torque and flux.
     pub fn eval(&self, x: &State, d: &Drive) -> Eval {
+        // stator and network currents (network.rs)
+        self.eval_with(x, d, self.stator_currents(x, d))
+    }
+
+    /// [`SalientPole::eval`] with the currents `i` = (i_d, i_q) at (x, d) already known
+    /// ([`SalientPole::stator_currents`], or those of [`SalientPole::currents`]).
+    pub fn eval_with(&self, x: &State, d: &Drive, i: [f64; 2]) -> Eval {
         let p = &self.p;
-        let c = self.currents(x, d); // stator and network currents (network.rs)
-        let (i_d, i_q) = (c.i_d, c.i_q);
+        let (i_d, i_q) = (i[0], i[1]);
         let psi_d_pp = self.psi_d_pp(x);
         let psi_q_pp = x[PSI_Q_PP];
         let xad_ifd = self.field_current(x, i_d);

@@ -6,6 +6,7 @@
 //! A⁻¹ = [[r_a, X_q], [−X_d, r_a]]/(r_a² + X_d X_q), X_d = x''_d + x_g, X_q = x''_q + x_g.
 
 use super::model::{Drive, SalientPole, State, Stator, EQ_P, PSI_KD, PSI_Q_PP};
+use super::params::SalientPoleParams;
 
 /// Stator currents and their derivatives at one (state, drive).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -20,13 +21,35 @@ pub struct Currents {
     pub di_dv: [f64; 2],
 }
 
+/// A⁻¹ of the stator-network system of the parameters `p` (module doc).
+pub(super) fn network_inverse(p: &SalientPoleParams) -> [[f64; 2]; 2] {
+    let (xd, xq, r) = (p.x_d_pp + p.x_grid, p.x_q_pp + p.x_grid, p.r_a);
+    let det = r * r + xd * xq;
+    [[r / det, xq / det], [-xd / det, r / det]]
+}
+
 impl SalientPole {
-    /// A⁻¹ of the stator-network system.
+    /// A⁻¹ of the stator-network system (formed with the model).
     fn network_inverse(&self) -> [[f64; 2]; 2] {
-        let p = &self.p;
-        let (xd, xq, r) = (p.x_d_pp + p.x_grid, p.x_q_pp + p.x_grid, p.r_a);
-        let det = r * r + xd * xq;
-        [[r / det, xq / det], [-xd / det, r / det]]
+        self.network_inv
+    }
+
+    /// The currents (i_d, i_q) alone, zero with the stator open: those of
+    /// [`SalientPole::currents`], to the bit (one sine and cosine of δ, no derivative).
+    pub fn stator_currents(&self, x: &State, d: &Drive) -> [f64; 2] {
+        let v = match d.stator {
+            Stator::Open => return [0.0; 2],
+            Stator::Grid { v_grid } => v_grid,
+        };
+        let (s, c) = d.delta.sin_cos();
+        Self::currents_of(&self.network_inverse(), self.psi_d_pp(x), x, v, s, c)
+    }
+
+    /// i = A⁻¹ b (`ai` = A⁻¹) at ψ''_d = `psi_d_pp`, the grid voltage `v` and
+    /// (sin δ, cos δ) = (`s`, `c`).
+    fn currents_of(ai: &[[f64; 2]; 2], psi_d_pp: f64, x: &State, v: f64, s: f64, c: f64) -> [f64; 2] {
+        let b = [-x[PSI_Q_PP] - v * s, psi_d_pp - v * c];
+        [ai[0][0] * b[0] + ai[0][1] * b[1], ai[1][0] * b[0] + ai[1][1] * b[1]]
     }
 
     /// The currents (zero with the stator open) and their derivatives.
@@ -37,9 +60,8 @@ impl SalientPole {
         };
         let ai = self.network_inverse();
         let (s, c) = d.delta.sin_cos();
-        let b = [-x[PSI_Q_PP] - v * s, self.psi_d_pp(x) - v * c];
         let apply = |u: [f64; 2]| [ai[0][0] * u[0] + ai[0][1] * u[1], ai[1][0] * u[0] + ai[1][1] * u[1]];
-        let i = apply(b);
+        let i = Self::currents_of(&ai, self.psi_d_pp(x), x, v, s, c);
         // ∂b/∂x: b₁ = −ψ''_q, b₂ = γ_d1 E'_q + (1 − γ_d1) ψ_kd
         let mut di_dx = [[0.0; 3]; 2];
         let cols = [

@@ -66,8 +66,9 @@ use crate::mechanics::rigid4dof::magnetic::RigidMagnetics;
 use crate::mechanics::rigid4dof::{Rigid4DofMatrices, Rigid4DofParams, SLOT};
 use crate::solver::genalpha::Kinematics;
 use crate::solver::harmonic;
+use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::{Coefficients, Point, PointInputs, Refactorisation};
-use nalgebra::{Const, DMatrix, DVector, Matrix4, SMatrix, SVector, Vector4, LU};
+use nalgebra::{DMatrix, DVector, Matrix4, SMatrix, Vector4};
 use num_complex::Complex64;
 
 const N: usize = 5;
@@ -82,8 +83,8 @@ const NE: usize = N + M_EL;
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum Factor {
-    Mech(LU<f64, Const<N>, Const<N>>),
-    Elec(LU<f64, Const<NE>, Const<NE>>),
+    Mech(SmallLu<N>),
+    Elec(SmallLu<NE>),
 }
 
 #[derive(Clone)]
@@ -101,6 +102,8 @@ pub struct RigidSim {
     k_struct: Matrix4<f64>,
     c_bearing: Matrix4<f64>,
     k_mag: Matrix4<f64>,
+    /// The same five matrices as row-major arrays, for the residual.
+    lateral: Lateral,
     /// Magnetic loads beyond the matrix term −e²K_m q: shapes, and the Maxwell nonlinearity.
     mag: RigidMagnetics,
     /// The factorised tangent of the stepper.
@@ -111,6 +114,58 @@ pub struct RigidSim {
     phase: GridPhase,
     /// The inputs over the current (last) step.
     path: InputPath,
+}
+
+/// The lateral matrices M, C, G, K, K_m on the union of their nonzero entries, row by row:
+/// row i holds `len[i]` columns `col[i][..]` (ascending) and the five matrices' entries there.
+/// The residual's products then skip the structural zeros (half of the 4 × 4 entries of the
+/// rigid machine's matrices), which leaves every sum as it was but for the sign of a zero.
+#[derive(Clone, Copy, Debug)]
+struct Lateral {
+    len: [usize; 4],
+    col: [[usize; 4]; 4],
+    /// (M, C, G, K, K_m) at row i, column `col[i][n]`.
+    at: [[[f64; 5]; 4]; 4],
+}
+
+impl Lateral {
+    fn of(p: &Rigid4DofParams) -> Self {
+        let ms = [
+            p.mass(),
+            p.damping(),
+            p.gyroscopic(),
+            p.stiffness(),
+            p.magnetic_stiffness(),
+        ];
+        let mut l = Lateral {
+            len: [0; 4],
+            col: [[0; 4]; 4],
+            at: [[[0.0; 5]; 4]; 4],
+        };
+        for i in 0..4 {
+            for j in 0..4 {
+                if ms.iter().any(|m| m[(i, j)] != 0.0) {
+                    let n = l.len[i];
+                    l.col[i][n] = j;
+                    l.at[i][n] = ms.map(|m| m[(i, j)]);
+                    l.len[i] += 1;
+                }
+            }
+        }
+        l
+    }
+
+    /// Row i of M a + (C + ΩG) v + (K − e²K_m) q: the three products summed column by column
+    /// as the matrix products sum them, then added.
+    fn row(&self, i: usize, a: &[f64; N], v: &[f64; N], q: &[f64; N], omega: f64, e2: f64) -> f64 {
+        let (mut ma, mut cv, mut kq) = (0.0, 0.0, 0.0);
+        for (&j, [m, c, g, k, km]) in self.col[i].iter().zip(&self.at[i]).take(self.len[i]) {
+            ma += m * a[j];
+            cv += (c + g * omega) * v[j];
+            kq += (k - km * e2) * q[j];
+        }
+        ma + cv + kq
+    }
 }
 
 fn dm(m: &Matrix4<f64>) -> DMatrix<f64> {
@@ -129,6 +184,7 @@ impl RigidSim {
             k_struct: p.stiffness(),
             c_bearing: p.damping(),
             k_mag: p.magnetic_stiffness(),
+            lateral: Lateral::of(&p),
             mag: RigidMagnetics::linear_of(&p),
             int: Integration::new(&settings, Refactorisation::across_steps(), State::zeros(N, 0)),
             settings,
@@ -177,10 +233,15 @@ impl RigidSim {
 
     /// The electrical side's inputs at (q, v) with the inputs `u`.
     fn terminal(&self, q: &DVector<f64>, v: &DVector<f64>, u: &PathAt) -> Terminal {
+        self.terminal_at(q[SLOT], v[SLOT], u)
+    }
+
+    /// [`RigidSim::terminal`] at the lead ψ and the slip Ω − ω_s.
+    fn terminal_at(&self, psi: f64, slip: f64, u: &PathAt) -> Terminal {
         let pp = self.p.pole_count as f64 / 2.0;
         Terminal {
-            delta: pp * q[SLOT] - u.phi,
-            speed: self.p.speed(u.f_grid) + v[SLOT],
+            delta: pp * psi - u.phi,
+            speed: self.p.speed(u.f_grid) + slip,
             excitation: u.excitation,
             v_grid: u.v_grid,
             f_grid: u.f_grid,
@@ -190,28 +251,15 @@ impl RigidSim {
 
     /// The electrical side at a state at time t of the step (salient-pole model only).
     fn coupling(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, t: f64) -> Option<Coupling> {
-        self.coupling_with(q, v, y, &self.path.at_time(t), false)
+        self.coupling_with(q, v, y, &self.path.at_time(t))
     }
 
-    /// The electrical side at a point with the inputs `u` (salient-pole model only); with
-    /// `forces` only the values of [`crate::electrical::machine::ElectricalMachine::couple_forces`]
-    /// (the residual's: forces and state rates, no Jacobian — the tangent is built apart).
-    fn coupling_with(
-        &self,
-        q: &DVector<f64>,
-        v: &DVector<f64>,
-        y: &DVector<f64>,
-        u: &PathAt,
-        forces: bool,
-    ) -> Option<Coupling> {
-        self.elec.as_ref().map(|e| {
-            let (x, t) = (Self::xel(y), self.terminal(q, v, u));
-            if forces {
-                e.machine.couple_forces(&x, &t)
-            } else {
-                e.machine.couple(&x, &t)
-            }
-        })
+    /// The electrical side at a point with the inputs `u` (salient-pole model only), with the
+    /// derivatives of a tangent (a residual takes [`crate::electrical::ElectricalMachine::forces`]).
+    fn coupling_with(&self, q: &DVector<f64>, v: &DVector<f64>, y: &DVector<f64>, u: &PathAt) -> Option<Coupling> {
+        self.elec
+            .as_ref()
+            .map(|e| e.machine.couple(&Self::xel(y), &self.terminal(q, v, u)))
     }
 
     /// The field the radial pull sees, relative to `magnetic.flux_density`: e (`paper_b`) or
@@ -354,32 +402,44 @@ impl RigidSim {
     /// hub angle Θ, the inputs of the point, into `r` (of length 5 + m); the gap closing in
     /// the Maxwell law is the reason of an error.
     fn residual_at(&self, at: &Point, r: &mut DVector<f64>) -> Result<(), String> {
-        let (q, v, a, theta) = (&at.q, &at.v, &at.a, at.theta);
+        let theta = at.theta;
+        // the point's vectors as arrays (one length check each, none per entry)
+        let five = |x: &DVector<f64>| <[f64; N]>::try_from(&x.as_slice()[..N]).expect("five DOFs");
+        let (q, v, a) = (five(&at.q), five(&at.v), five(&at.a));
         let u = PathAt::decode(&at.u);
-        let c = self.coupling_with(q, v, &at.y, &u, true);
+        // the electrical side's values alone (no derivative: the tangent is built apart)
+        let c = self.elec.as_ref().map(|e| {
+            let x = <[f64; M_EL]>::try_from(&at.y.as_slice()[..M_EL]).expect("three electrical states");
+            e.machine.forces(&x, &self.terminal_at(q[SLOT], v[SLOT], &u))
+        });
         let omega = self.p.speed(u.f_grid) + v[SLOT];
-        let e = Self::field_with(c.as_ref(), &u);
+        let e = match &c {
+            Some(c) => c.pull.sqrt(),
+            None => u.excitation,
+        };
         let e2 = e * e;
-        let (q4, v4_, a4) = (v4(q), v4(v), v4(a));
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (theta + self.p.unbalance_angle).sin_cos();
         let fm = self
             .mag
-            .residual_force(&q4, theta, e)
+            .residual_force(&Vector4::new(q[0], q[1], q[2], q[3]), theta, e)
             .map_err(|e| format!("rotor-stator contact: {e}"))?;
-        let mut r4 =
-            self.mass * a4 + (self.c_bearing + self.gyro * omega) * v4_ + (self.k_struct - self.k_mag * e2) * q4 - fm;
+        // M a + (C + ΩG) v + (K − e²K_m) q − F_m on the matrices' nonzero entries
+        let mut r4: [f64; 4] = std::array::from_fn(|i| self.lateral.row(i, &a, &v, &q, omega, e2) - fm[i]);
         r4[0] -= mr * (omega * omega * cs + a[SLOT] * sn);
         r4[1] -= mr * (omega * omega * sn - a[SLOT] * cs);
-        let rotor = self.p.polar_inertia() * a[SLOT] + mr * (-sn * a[0] + cs * a[1]) - u.t_hyd
-            + self.torque_with(q, v, c.as_ref(), &u);
-        for i in 0..4 {
-            r[i] = r4[i];
-        }
-        r[SLOT] = rotor;
+        let t_el = match &c {
+            Some(c) => c.torque,
+            None => self.law_torque(&at.q, &at.v, &u.inputs(), u.phi, u.phi_rate),
+        };
+        let rotor = self.p.polar_inertia() * a[SLOT] + mr * (-sn * a[0] + cs * a[1]) - u.t_hyd + t_el;
+        let out = r.as_mut_slice();
+        out[..4].copy_from_slice(&r4);
+        out[SLOT] = rotor;
         if let Some(c) = &c {
+            let (rows, yd) = (&mut out[N..N + M_EL], &at.yd.as_slice()[..M_EL]);
             for k in 0..M_EL {
-                r[N + k] = at.yd[k] - c.eval.dx[k];
+                rows[k] = yd[k] - c.dx[k];
             }
         }
         Ok(())
@@ -435,13 +495,14 @@ impl RigidSim {
     /// c_v C + c_q K on the columns of the accelerations, and with the salient-pole model the
     /// exact blocks of its torque, pull and states (module doc).
     fn effective(&self, at: &Point, cf: &Coefficients) -> Result<Factor, String> {
+        let singular = || "integration failed: effective matrix is singular".to_string();
         let u = PathAt::decode(&at.u);
-        let c = self.coupling_with(&at.q, &at.v, &at.y, &u, false);
+        let c = self.coupling_with(&at.q, &at.v, &at.y, &u);
         let e = Self::field_with(c.as_ref(), &u);
         let [m, cc, k] = self.tangent(&at.q, &at.v, at.theta, e, &u.inputs(), u.phi);
         let mech = m * cf.a + cc * cf.v + k * cf.q;
         let Some(c) = c else {
-            return Ok(Factor::Mech(mech.lu()));
+            return SmallLu::new(&mech).map(Factor::Mech).ok_or_else(singular);
         };
         let mut j = SMatrix::<f64, NE, NE>::zeros();
         j.fixed_view_mut::<N, N>(0, 0).copy_from(&mech);
@@ -481,7 +542,7 @@ impl RigidSim {
                 j[(N + r, N + kk)] = if r == kk { cf.yd } else { 0.0 } - jac.f_x[r][kk] * cf.y;
             }
         }
-        Ok(Factor::Elec(j.lu()))
+        SmallLu::new(&j).map(Factor::Elec).ok_or_else(singular)
     }
 
     /// Consistent acceleration: M(Θ) a = −R(q, v, 0).
@@ -552,20 +613,10 @@ impl Dynamics for RigidSim {
     }
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
-        let singular = || "integration failed: effective matrix is singular".to_string();
+        let wrong = || "residual of the wrong length".to_string();
         match self.lu.as_ref().ok_or("no factorised tangent")? {
-            Factor::Mech(lu) => {
-                let x = lu
-                    .solve(&SVector::<f64, N>::from_column_slice(r.as_slice()))
-                    .ok_or_else(singular)?;
-                r.copy_from_slice(x.as_slice());
-            }
-            Factor::Elec(lu) => {
-                let x = lu
-                    .solve(&SVector::<f64, NE>::from_column_slice(r.as_slice()))
-                    .ok_or_else(singular)?;
-                r.copy_from_slice(x.as_slice());
-            }
+            Factor::Mech(lu) => lu.solve_in_place(r.as_mut_slice().try_into().map_err(|_| wrong())?),
+            Factor::Elec(lu) => lu.solve_in_place(r.as_mut_slice().try_into().map_err(|_| wrong())?),
         }
         Ok(())
     }

@@ -110,6 +110,9 @@ pub struct RigidMagnetics {
     gauss: Vec<(f64, f64)>,
     /// Largest gap reduction by the shapes (sampled): max Δr at the poles + max (−Δs).
     shape_bound: f64,
+    /// No shape deviation at all (`shapes.is_zero()`, asked once: the residual's shape load
+    /// is then zero without a look at the profiles).
+    shapes_zero: bool,
 }
 
 impl RigidMagnetics {
@@ -136,6 +139,7 @@ impl RigidMagnetics {
             geom,
             offset,
             lever: lever_ratio * geom.length,
+            shapes_zero: shapes.is_zero(),
             shapes,
             k_mag,
             gauss,
@@ -167,7 +171,7 @@ impl RigidMagnetics {
         let n = self.geom.poles as usize;
         let kh = self.config.k_m / n as f64;
         let mut out = Vector4::zeros();
-        if self.shapes.is_zero() {
+        if self.shapes_zero {
             return out;
         }
         for (edge, arm) in [
@@ -211,7 +215,7 @@ impl RigidMagnetics {
         let n = self.geom.poles;
         let mut out = Vector4::zeros();
         let mut poles: Vec<PoleForce> = Vec::new();
-        let zero_shape = self.shapes.is_zero();
+        let zero_shape = self.shapes_zero;
         for &(xr, w) in &self.gauss {
             let xi = self.offset + xr * h;
             let ux = q[0] + xi * q[3];
@@ -308,7 +312,7 @@ impl RigidMagnetics {
             let xi = self.offset + xr * h;
             let ux = q[0] + xi * q[3];
             let uy = q[1] - xi * q[2];
-            if self.shapes.is_zero() {
+            if self.shapes_zero {
                 let r = ux.hypot(uy);
                 if d0 - r < best.0 {
                     best = (d0 - r, uy.atan2(ux));
@@ -339,14 +343,17 @@ impl RigidMagnetics {
     /// largest shape reduction leaves less than 1e-3 δ₀.
     pub fn may_touch(&self, q: &Vector4<f64>) -> bool {
         let h = self.geom.length;
-        let exc = [0.5, -0.5]
+        // the larger edge excursion from its square (one root: this is a test with a margin of
+        // 1e-3 δ₀, far above the round-off of x² + y² against hypot)
+        let exc2 = [0.5, -0.5]
             .iter()
             .map(|xr| {
                 let xi = self.offset + xr * h;
-                (q[0] + xi * q[3]).hypot(q[1] - xi * q[2])
+                let (x, y) = (q[0] + xi * q[3], q[1] - xi * q[2]);
+                x * x + y * y
             })
             .fold(0.0, f64::max);
-        self.geom.delta0() - exc - self.shape_bound < 1e-3 * self.geom.delta0()
+        self.geom.delta0() - exc2.sqrt() - self.shape_bound < 1e-3 * self.geom.delta0()
     }
 }
 
