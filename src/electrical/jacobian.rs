@@ -35,6 +35,9 @@ struct Directional {
 
 impl SalientPole {
     /// Directional derivative for an explicit change `dx` of the state and `di` of the currents.
+    // inline: a caller that takes one of the three derivatives (∂T_el/∂δ of a residual) leaves
+    // the others uncomputed
+    #[inline]
     fn directional(&self, x: &State, i: [f64; 2], dx: State, di: [f64; 2]) -> Directional {
         let p = &self.p;
         let k = p.x_d - p.x_d_p;

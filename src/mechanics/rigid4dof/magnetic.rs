@@ -16,6 +16,14 @@
 //! ([G2, eqs. 2.33–2.34, 2.40–2.41]). The upper and lower forces add, so forces are the same for
 //! the mean shape and for two shapes; only the moments differ.
 //!
+//! The sums over the poles are formed once ([`ShapeSums`]): with Δgap = Δr(θ_j) − Δs(ψ_j) and
+//! F = F_x + iF_y, Σ_j Δr(θ_j) e^{iψ_j} = e^{iΘ} Σ_j Δr(θ_j) e^{iθ_j} (a constant turned by Θ),
+//! and for a stator given by harmonics of order ≤ K the stator part S(Θ) = Σ_j Δs(Θ + θ_j)
+//! e^{i(Θ+θ_j)} has only the frequencies ln, |ln| ≤ K + 1 (the n equally spaced poles cancel
+//! every other: Σ_j e^{imθ_j} = n when n divides m, else 0; the harmonic k acts through
+//! k ± 1 ≡ 0 mod n), so its 2L + 1 coefficients, L = ⌊(K + 1)/n⌋, follow exactly from 2L + 1
+//! samples of S over one pole pitch. A stator table is summed pole by pole at every Θ.
+//!
 //! # Maxwell model
 //! The normal stress of [`crate::magnetics::maxwell`] over the circumference and the pole height, gap
 //! δ(α, ξ) = δ₀ − (x + ξθy) cos α − (y − ξθx) sin α − Δgap(α, θ_j, ξ_rel), field amplitude e·B₀.
@@ -26,10 +34,11 @@
 use super::Rigid4DofParams;
 use crate::magnetics::maxwell::{gauss_legendre, AirGapField, GapClosed, PoleForce};
 use crate::magnetics::saturation::Saturation;
-use crate::magnetics::shapes::{Edge, ShapeSet};
+use crate::magnetics::shapes::{Edge, Profile, ShapeSet};
 use crate::magnetics::{GapGeometry, MagneticConfig, MagneticModel};
 use crate::params::{ParamError, ParamValues};
 use nalgebra::{Matrix4, Vector4};
+use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// Air-gap geometry of the rigid 4-DOF machine: mean gap radius, pole height as length.
@@ -113,6 +122,72 @@ pub struct RigidMagnetics {
     /// No shape deviation at all (`shapes.is_zero()`, asked once: the residual's shape load
     /// is then zero without a look at the profiles).
     shapes_zero: bool,
+    /// The linear law's shape load as sums over the poles formed once (module doc).
+    sums: ShapeSums,
+}
+
+/// The sums over the poles of the linear law's shape load per edge (upper, lower): F_edge(Θ) =
+/// (k_m/n)[e^{iΘ} `rotor` − S(Θ)] with F = F_x + iF_y (module doc).
+#[derive(Clone, Debug, PartialEq)]
+struct ShapeSums {
+    /// Σ_j Δr(θ_j) e^{iθ_j}.
+    rotor: [Complex64; 2],
+    /// S(Θ) = Σ_l c_l e^{ilnΘ} as (l n, c_l), or `None` (a stator table): summed pole by pole.
+    stator: [Option<Vec<(f64, Complex64)>>; 2],
+}
+
+impl ShapeSums {
+    fn new(shapes: &ShapeSet, poles: u32) -> Self {
+        let n = poles.max(1) as usize;
+        let pole = |j: usize| 2.0 * PI * j as f64 / n as f64;
+        let edges = [Edge::Upper, Edge::Lower];
+        let rotor = edges.map(|e| {
+            (0..n).fold(Complex64::new(0.0, 0.0), |acc, j| {
+                acc + Complex64::from_polar(shapes.rotor_deviation(pole(j), e), pole(j))
+            })
+        });
+        // the largest stator harmonic, when both stator profiles are harmonics
+        let order = |p: &Profile| match p {
+            Profile::Zero => Some(0),
+            Profile::Fourier(h) => Some(h.iter().map(|t| t.0).max().unwrap_or(0)),
+            Profile::Table { .. } => None,
+        };
+        let k_max = order(&shapes.stator.upper)
+            .zip(order(&shapes.stator.lower))
+            .map(|(a, b)| a.max(b));
+        let stator = edges.map(|e| {
+            k_max.map(|k| {
+                // S at 2L + 1 angles over one pole pitch, then its coefficients (exact for a
+                // trigonometric polynomial of these frequencies); at most
+                // 2(MAX_HARMONIC_ORDER + 1)/n + 1 samples of n poles each
+                let l = (k as usize + 1) / n;
+                let m = 2 * l + 1;
+                let at = |theta: f64| {
+                    (0..n).fold(Complex64::new(0.0, 0.0), |acc, j| {
+                        let psi = theta + pole(j);
+                        acc + Complex64::from_polar(shapes.stator_deviation(psi, e), psi)
+                    })
+                };
+                let samples: Vec<(f64, Complex64)> = (0..m)
+                    .map(|p| {
+                        let theta = 2.0 * PI * p as f64 / (n * m) as f64;
+                        (theta, at(theta))
+                    })
+                    .collect();
+                (-(l as i64)..=l as i64)
+                    .map(|li| {
+                        let freq = (li * n as i64) as f64;
+                        let c = samples.iter().fold(Complex64::new(0.0, 0.0), |acc, &(th, sv)| {
+                            acc + sv * Complex64::from_polar(1.0, -freq * th)
+                        }) / m as f64;
+                        (freq, c)
+                    })
+                    .filter(|t| t.1 != Complex64::new(0.0, 0.0))
+                    .collect()
+            })
+        });
+        ShapeSums { rotor, stator }
+    }
 }
 
 impl RigidMagnetics {
@@ -140,6 +215,7 @@ impl RigidMagnetics {
             offset,
             lever: lever_ratio * geom.length,
             shapes_zero: shapes.is_zero(),
+            sums: ShapeSums::new(&shapes, geom.poles),
             shapes,
             k_mag,
             gauss,
@@ -166,14 +242,51 @@ impl RigidMagnetics {
         2.0 * PI * j as f64 / self.geom.poles as f64
     }
 
-    /// Shape load of the linear model at rotor angle Θ and excitation 1.
+    /// Shape load of the linear model at rotor angle Θ and excitation 1, from the sums over the
+    /// poles formed with the model (module doc): one sine and cosine of Θ (and one per stator
+    /// frequency beyond the constant), the poles summed at Θ only for a stator table.
     pub fn linear_shape_force(&self, theta: f64) -> Vector4<f64> {
-        let n = self.geom.poles as usize;
-        let kh = self.config.k_m / n as f64;
         let mut out = Vector4::zeros();
         if self.shapes_zero {
             return out;
         }
+        let n = self.geom.poles as usize;
+        let kh = self.config.k_m / n as f64;
+        let (s, c) = theta.sin_cos();
+        let turn = Complex64::new(c, s);
+        for (i, (edge, arm)) in [
+            (Edge::Upper, self.offset + self.lever),
+            (Edge::Lower, self.offset - self.lever),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let stator = match &self.sums.stator[i] {
+                Some(terms) => terms.iter().fold(Complex64::new(0.0, 0.0), |acc, &(freq, cl)| {
+                    acc + if freq == 0.0 {
+                        cl
+                    } else {
+                        cl * Complex64::from_polar(1.0, freq * theta)
+                    }
+                }),
+                None => (0..n).fold(Complex64::new(0.0, 0.0), |acc, j| {
+                    let psi = theta + self.pole_angle(j);
+                    acc + Complex64::from_polar(self.shapes.stator_deviation(psi, edge), psi)
+                }),
+            };
+            let f = (turn * self.sums.rotor[i] - stator) * kh;
+            out += Vector4::new(f.re, f.im, -arm * f.im, arm * f.re);
+        }
+        out
+    }
+
+    /// [`RigidMagnetics::linear_shape_force`] summed pole by pole at Θ (the definition, [G2,
+    /// eqs. 2.33–2.34]): the reference of the sums' test.
+    #[cfg(test)]
+    fn linear_shape_force_by_poles(&self, theta: f64) -> Vector4<f64> {
+        let n = self.geom.poles as usize;
+        let kh = self.config.k_m / n as f64;
+        let mut out = Vector4::zeros();
         for (edge, arm) in [
             (Edge::Upper, self.offset + self.lever),
             (Edge::Lower, self.offset - self.lever),
@@ -288,9 +401,12 @@ impl RigidMagnetics {
     /// The load beyond the linear matrix term, Q − e²K_m q, which the time integration adds
     /// to the right-hand side (K − e²K_m stays in the matrix). Independent of q for the
     /// linear model.
+    #[inline]
     pub fn residual_force(&self, q: &Vector4<f64>, theta: f64, excitation: f64) -> Result<Vector4<f64>, GapClosed> {
         let e2 = excitation * excitation;
         match self.config.model {
+            // no shape load: zero, as linear_shape_force(θ)·e² (for any finite field)
+            MagneticModel::Linear if self.shapes_zero && e2.is_finite() => Ok(Vector4::zeros()),
             MagneticModel::Linear => Ok(self.linear_shape_force(theta) * e2),
             MagneticModel::Maxwell => Ok(self.maxwell_force(q, theta, excitation)?.0 - self.k_mag * q * e2),
         }
@@ -423,6 +539,62 @@ mod tests {
                     col[r],
                     m.k_mag[(r, c)]
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn shape_sums_equal_the_pole_by_pole_load() {
+        // rotor tables and harmonics, stator harmonics that act (1, n ± 1, 2n − 1) and that
+        // cancel over the poles (2, 7), or a stator table (summed pole by pole), in the three
+        // shape cases: the load from the sums is the definition's to round-off
+        let n = 44;
+        let rotor_table = Profile::table((0..n).map(|j| 1e-4 * ((j * j % 7) as f64 - 3.0)).collect());
+        let harmonics = Profile::Fourier(vec![
+            (1, 2e-5, -1e-5),
+            (2, -1.8e-4, 7e-5),
+            (7, 3e-5, 0.0),
+            (n as u32 - 1, 1e-5, 4e-6),
+            (n as u32 + 1, -6e-6, 2e-6),
+            (2 * n as u32 - 1, 3e-6, -5e-6),
+        ]);
+        let stator_table = Profile::table((0..90).map(|i| 2e-5 * (0.3 * i as f64).sin()).collect());
+        let rotors = [
+            EdgePair {
+                upper: rotor_table.clone(),
+                lower: Profile::Fourier(vec![(1, 5e-5, 1e-5), (3, -2e-5, 0.0)]),
+            },
+            EdgePair::default(),
+        ];
+        let stators = [
+            EdgePair {
+                upper: harmonics.clone(),
+                lower: Profile::Fourier(vec![(1, -1e-5, 3e-6), (5, 2e-5, 1e-5)]),
+            },
+            EdgePair {
+                upper: stator_table,
+                lower: harmonics,
+            },
+            EdgePair::default(),
+        ];
+        for rotor in &rotors {
+            for stator in &stators {
+                for case in [
+                    crate::magnetics::shapes::ShapeCase::TwoShapes,
+                    crate::magnetics::shapes::ShapeCase::Mean,
+                    crate::magnetics::shapes::ShapeCase::UpperOnly,
+                ] {
+                    let shapes = ShapeSet::new(rotor.clone(), stator.clone()).with_case(case, 1.0);
+                    let m = setup(MagneticModel::Linear, shapes, 0.1);
+                    let scale = m.config.k_m * 4e-4;
+                    for th in [0.0, 0.3, 1.7, -2.9, 40.1] {
+                        let (fast, direct) = (m.linear_shape_force(th), m.linear_shape_force_by_poles(th));
+                        assert!(
+                            (fast - direct).amax() <= 1e-12 * scale,
+                            "Θ = {th}: {fast:?} vs {direct:?}"
+                        );
+                    }
+                }
             }
         }
     }
