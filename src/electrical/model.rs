@@ -102,7 +102,7 @@ pub struct SalientPole {
     pub gd1: f64,
     /// γ_d2 = (x'_d − x''_d)/(x'_d − x_l)².
     pub gd2: f64,
-    /// A⁻¹ of the stator-network system ([`super::network`]), formed once.
+    /// A⁻¹ of the stator-network system of [`SalientPole::currents`], formed once.
     pub(super) network_inv: [[f64; 2]; 2],
 }
 
@@ -127,6 +127,14 @@ pub struct Eval {
     pub flux_sq: f64,
 }
 
+/// A⁻¹ = [[r_a, X_q], [−X_d, r_a]]/(r_a² + X_d X_q) of the stator-network system of the
+/// parameters `p` (module doc), X_d = x''_d + x_g, X_q = x''_q + x_g.
+fn network_inverse(p: &SalientPoleParams) -> [[f64; 2]; 2] {
+    let (xd, xq, r) = (p.x_d_pp + p.x_grid, p.x_q_pp + p.x_grid, p.r_a);
+    let det = r * r + xd * xq;
+    [[r / det, xq / det], [-xd / det, r / det]]
+}
+
 impl SalientPole {
     pub fn new(p: SalientPoleParams) -> Result<Self, ParamError> {
         p.check()?;
@@ -136,7 +144,7 @@ impl SalientPole {
             sat: QuadraticSaturation::from_points(p.s_1_0, p.s_1_2),
             gd1: (p.x_d_pp - p.x_l) / dl,
             gd2: (p.x_d_p - p.x_d_pp) / (dl * dl),
-            network_inv: super::network::network_inverse(&p),
+            network_inv: network_inverse(&p),
         })
     }
 

@@ -6,7 +6,6 @@
 //! A⁻¹ = [[r_a, X_q], [−X_d, r_a]]/(r_a² + X_d X_q), X_d = x''_d + x_g, X_q = x''_q + x_g.
 
 use super::model::{Drive, SalientPole, State, Stator, EQ_P, PSI_KD, PSI_Q_PP};
-use super::params::SalientPoleParams;
 
 /// Stator currents and their derivatives at one (state, drive).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -21,15 +20,8 @@ pub struct Currents {
     pub di_dv: [f64; 2],
 }
 
-/// A⁻¹ of the stator-network system of the parameters `p` (module doc).
-pub(super) fn network_inverse(p: &SalientPoleParams) -> [[f64; 2]; 2] {
-    let (xd, xq, r) = (p.x_d_pp + p.x_grid, p.x_q_pp + p.x_grid, p.r_a);
-    let det = r * r + xd * xq;
-    [[r / det, xq / det], [-xd / det, r / det]]
-}
-
 impl SalientPole {
-    /// A⁻¹ of the stator-network system (formed with the model).
+    /// A⁻¹ of the stator-network system (formed with the model, [`SalientPole::new`]).
     fn network_inverse(&self) -> [[f64; 2]; 2] {
         self.network_inv
     }
