@@ -157,6 +157,7 @@ impl Lateral {
 
     /// Row i of M a + (C + ΩG) v + (K − e²K_m) q: the three products summed column by column
     /// as the matrix products sum them, then added.
+    #[inline]
     fn row(&self, i: usize, a: &[f64; N], v: &[f64; N], q: &[f64; N], omega: f64, e2: f64) -> f64 {
         let (mut ma, mut cv, mut kq) = (0.0, 0.0, 0.0);
         for (&j, [m, c, g, k, km]) in self.col[i].iter().zip(&self.at[i]).take(self.len[i]) {
@@ -420,12 +421,18 @@ impl RigidSim {
         let e2 = e * e;
         let mr = self.p.unbalance_mass * self.p.unbalance_radius;
         let (sn, cs) = (theta + self.p.unbalance_angle).sin_cos();
-        let fm = self
-            .mag
-            .residual_force(&Vector4::new(q[0], q[1], q[2], q[3]), theta, e)
-            .map_err(|e| format!("rotor-stator contact: {e}"))?;
+        let fm = if self.mag.residual_free() && e2.is_finite() {
+            Vector4::zeros()
+        } else {
+            self.mag
+                .residual_force(&Vector4::new(q[0], q[1], q[2], q[3]), theta, e)
+                .map_err(|e| format!("rotor-stator contact: {e}"))?
+        };
         // M a + (C + ΩG) v + (K − e²K_m) q − F_m on the matrices' nonzero entries
-        let mut r4: [f64; 4] = std::array::from_fn(|i| self.lateral.row(i, &a, &v, &q, omega, e2) - fm[i]);
+        let mut r4 = [0.0; 4];
+        for (i, ri) in r4.iter_mut().enumerate() {
+            *ri = self.lateral.row(i, &a, &v, &q, omega, e2) - fm[i];
+        }
         r4[0] -= mr * (omega * omega * cs + a[SLOT] * sn);
         r4[1] -= mr * (omega * omega * sn - a[SLOT] * cs);
         let t_el = match &c {

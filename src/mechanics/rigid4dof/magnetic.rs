@@ -401,7 +401,6 @@ impl RigidMagnetics {
     /// The load beyond the linear matrix term, Q − e²K_m q, which the time integration adds
     /// to the right-hand side (K − e²K_m stays in the matrix). Independent of q for the
     /// linear model.
-    #[inline]
     pub fn residual_force(&self, q: &Vector4<f64>, theta: f64, excitation: f64) -> Result<Vector4<f64>, GapClosed> {
         let e2 = excitation * excitation;
         match self.config.model {
@@ -410,6 +409,13 @@ impl RigidMagnetics {
             MagneticModel::Linear => Ok(self.linear_shape_force(theta) * e2),
             MagneticModel::Maxwell => Ok(self.maxwell_force(q, theta, excitation)?.0 - self.k_mag * q * e2),
         }
+    }
+
+    /// Whether [`RigidMagnetics::residual_force`] is zero at every state and finite field (the
+    /// linear law without shapes).
+    #[inline]
+    pub fn residual_free(&self) -> bool {
+        self.shapes_zero && self.config.model == MagneticModel::Linear
     }
 
     /// Whether the residual force depends on the state (needs iteration in time).
