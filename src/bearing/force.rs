@@ -40,6 +40,15 @@ pub struct BearingState {
     pub out_of_range: bool,
 }
 
+/// The part of a [`BearingState`] a Newton tangent takes: force, ∂F/∂e, ∂F/∂v and ε.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JournalTangent {
+    pub force: [f64; 2],
+    pub dfde: Matrix2<f64>,
+    pub dfdv: Matrix2<f64>,
+    pub eps: f64,
+}
+
 /// A journal force law: 2-DOF journal state in, force and tangent out. Reusable by any
 /// machine model (the rigid 4-DOF machine, the Paper A rig, the flexible-rim machine).
 pub trait JournalForce: Send + Sync {
@@ -51,6 +60,17 @@ pub trait JournalForce: Send + Sync {
     fn evaluate_force(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
         let s = self.evaluate(e, v, omega);
         (s.force, s.eps)
+    }
+    /// The force, tangent and ε alone (no load angle, no fixed-frame matrices): those of
+    /// [`JournalForce::evaluate`], to the last bit.
+    fn evaluate_tangent(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> JournalTangent {
+        let s = self.evaluate(e, v, omega);
+        JournalTangent {
+            force: s.force,
+            dfde: s.dfde,
+            dfdv: s.dfdv,
+            eps: s.eps,
+        }
     }
     /// Largest eccentricity ratio with coefficient data.
     fn eps_max(&self) -> f64;
@@ -303,14 +323,33 @@ impl TiltingPadForce {
         [f_loc, t.transpose() * f_loc]
     }
 
-    /// [`JournalForce::evaluate`]: force, tangent and the fixed-frame matrices.
+    /// [`JournalForce::evaluate`]: force, tangent, load angle and the fixed-frame matrices.
     #[inline]
     fn state(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
+        let (t, centred, k_fixed, c_fixed) = self.tangent(e, v, omega);
+        let alpha = if centred { self.first_pivot } else { e[1].atan2(e[0]) };
+        BearingState {
+            force: t.force,
+            dfde: t.dfde,
+            dfdv: t.dfdv,
+            eps: t.eps,
+            alpha,
+            k_fixed,
+            c_fixed,
+            out_of_range: t.eps > self.curves.eps_max,
+        }
+    }
+
+    /// Force, tangent and ε ([`JournalForce::evaluate_tangent`]), whether the journal is
+    /// centred, and the fixed-frame K_T and C_T: what [`TiltingPadForce::state`] takes, the
+    /// load angle aside (a tangent needs none: its direction is e/|e|).
+    // always inlined: a caller that drops K_T does not compute it off the centre
+    #[inline(always)]
+    fn tangent(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> (JournalTangent, bool, Matrix2<f64>, Matrix2<f64>) {
         let vv = Vector2::new(v[0], v[1]);
         let p = self.polar(e);
         let (r, eps, cb) = (p.r, p.eps, self.clearance);
         let (ca, sa) = (p.ca, p.sa);
-        let alpha = if p.centred { self.first_pivot } else { e[1].atan2(e[0]) };
         let kscale = omega / self.curves.omega_ref;
         let (k, c) = self.local(eps, p.psi, kscale, Need::Tangent);
         let (t, dt) = rot(sa, ca);
@@ -334,16 +373,13 @@ impl TiltingPadForce {
             let df_da = dt.transpose() * f_loc + t.transpose() * df_loc_da;
             (df_dr * u.transpose() + df_da * n.transpose() / r, -c_fixed)
         };
-        BearingState {
+        let tangent = JournalTangent {
             force: [force[0], force[1]],
             dfde,
             dfdv,
             eps,
-            alpha,
-            k_fixed,
-            c_fixed,
-            out_of_range: eps > self.curves.eps_max,
-        }
+        };
+        (tangent, p.centred, k_fixed, c_fixed)
     }
 
     /// [`JournalForce::evaluate_force`]: the force of [`TiltingPadForce::state`] from the
@@ -423,6 +459,10 @@ impl JournalForce for TiltingPadForce {
 
     fn evaluate_force(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> ([f64; 2], f64) {
         self.force_only(e, v, omega)
+    }
+
+    fn evaluate_tangent(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> JournalTangent {
+        self.tangent(e, v, omega).0
     }
 
     fn eps_max(&self) -> f64 {
@@ -589,6 +629,16 @@ mod tests {
                     let s = plain.evaluate(e, v, omega);
                     assert_eq!(bits(&banked.evaluate(e, v, omega)), bits(&s), "ε = {rho}, α = {a}");
                     for law in [&banked, &plain] {
+                        let t = law.evaluate_tangent(e, v, omega);
+                        let mut tangent_bits = vec![t.force[0], t.force[1], t.eps];
+                        tangent_bits.extend(t.dfde.iter().chain(t.dfdv.iter()));
+                        let mut state_bits = vec![s.force[0], s.force[1], s.eps];
+                        state_bits.extend(s.dfde.iter().chain(s.dfdv.iter()));
+                        assert_eq!(
+                            tangent_bits.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                            state_bits.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                            "tangent alone at ε = {rho}, α = {a}"
+                        );
                         let (f, eps) = law.evaluate_force(e, v, omega);
                         assert_eq!(
                             [f[0].to_bits(), f[1].to_bits(), eps.to_bits()],

@@ -188,24 +188,26 @@ impl RigParams {
         k
     }
 
-    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing.
-    pub fn journal_maps(&self) -> [SMatrix<f64, 2, NDOF>; 2] {
+    /// The rotor part R of each journal map, upper and lower: the journal's displacement is
+    /// e = R (x, y, θx, θy) − (x_h, y_h), its housing's DOFs 4, 5 (upper) and 6, 7 (lower),
+    /// so B = [R, −I] ([`RigParams::journal_maps`]).
+    pub fn journal_rotor_maps(&self) -> [SMatrix<f64, 2, 4>; 2] {
         let a = self.span / 2.0;
-        let mut bu = SMatrix::<f64, 2, NDOF>::zeros();
-        bu[(0, 0)] = 1.0;
-        bu[(0, 3)] = a;
-        bu[(0, 4)] = -1.0;
-        bu[(1, 1)] = 1.0;
-        bu[(1, 2)] = -a;
-        bu[(1, 5)] = -1.0;
-        let mut bl = SMatrix::<f64, 2, NDOF>::zeros();
-        bl[(0, 0)] = 1.0;
-        bl[(0, 3)] = -a;
-        bl[(0, 6)] = -1.0;
-        bl[(1, 1)] = 1.0;
-        bl[(1, 2)] = a;
-        bl[(1, 7)] = -1.0;
-        [bu, bl]
+        let map = |arm: f64| SMatrix::<f64, 2, 4>::new(1.0, 0.0, 0.0, arm, 0.0, 1.0, -arm, 0.0);
+        [map(a), map(-a)]
+    }
+
+    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing:
+    /// B = [R, −I] on the rotor and the bearing's housing ([`RigParams::journal_rotor_maps`]).
+    pub fn journal_maps(&self) -> [SMatrix<f64, 2, NDOF>; 2] {
+        let rotor = self.journal_rotor_maps();
+        std::array::from_fn(|i| {
+            let mut b = SMatrix::<f64, 2, NDOF>::zeros();
+            b.fixed_view_mut::<2, 4>(0, 0).copy_from(&rotor[i]);
+            b[(0, 4 + 2 * i)] = -1.0;
+            b[(1, 5 + 2 * i)] = -1.0;
+            b
+        })
     }
 
     /// Unbalance force m_u r Ω² at rotor angle Θ ([PaperA, eq. 14]).

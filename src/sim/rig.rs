@@ -12,12 +12,16 @@
 //! 1/`rig.steps_per_revolution` of a revolution. A sub-step whose journal left a bearing's
 //! coefficient map is discarded.
 //!
-//! Kernel: the equations in fixed-size 8-vectors and 8 × 8 matrices (no heap allocation in
-//! a step): M is diagonal, C = ΩG has two entries, K the brackets' diagonal; the two journal
-//! maps e = B q are 2 × 8; the tangent factorised on the stack ([`SmallLu`]). A factorisation
-//! and the residual at its point share one evaluation of each bearing's law (force and
-//! tangent); the other iterations evaluate the force alone
-//! ([`JournalForce::evaluate_force`]).
+//! Kernel: the equations in fixed-size 8-vectors (no heap allocation in a step): M is
+//! diagonal, C = ΩG has two entries, K the brackets' diagonal; each journal map is
+//! e = R r − h (R 2 × 4 on the rotor, h the bearing's housing). The tangent is an arrow
+//! matrix, factorised by eliminating the two housings and the rotor's 4 × 4 Schur complement
+//! ([`tangent`]), on the stack. A factorisation and the residual at its point share one
+//! evaluation of each bearing's law (force and tangent,
+//! [`JournalForce::evaluate_tangent`]); the other iterations evaluate the force alone
+//! ([`JournalForce::evaluate_force`]). The unbalance's direction is that of the point's rotor
+//! angle, the same at every iteration of a sub-step (Θ is prescribed): it is kept from one
+//! evaluation to the next while Θ stays.
 //!
 //! Speed: the rig turns at the parameter `rig.speed` [rad/s]; the FMU input `f_grid` is not
 //! used (a test rig has no grid), nor `excitation` (no magnetic field), nor `T_hyd` and
@@ -34,23 +38,23 @@
 //! the rotor angle continuing from the pre-roll (only its value mod 2π matters), so that
 //! outputs begin on the periodic orbit.
 
+mod tangent;
+
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
-use crate::bearing::force::BearingState;
-use crate::bearing::force::JournalForce;
+use crate::bearing::force::{JournalForce, JournalTangent};
 use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::machine::Machine;
 use crate::mechanics::tilting_pad_rig::{RigParams, NDOF};
 use crate::solver::genalpha::Kinematics;
-use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix4, SVector, Vector2, Vector4};
 use std::sync::Arc;
+use tangent::{RigLu, RotorMap};
 
 type V8 = SVector<f64, NDOF>;
-type M8 = SMatrix<f64, NDOF, NDOF>;
 
 /// Most revolutions run before t0 when `init.steady_state` is set
 /// ([`crate::limits::PREROLL_MAX_REVOLUTIONS`]; the rig stops earlier once its state is periodic,
@@ -80,15 +84,19 @@ pub struct RigSim {
     settings: SolverSettings,
     /// Time, rotor angle Θ = Ω t, the 8 DOFs.
     int: Integration,
-    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journal maps B.
+    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journal maps' rotor
+    /// parts R (e = R r − h).
     m: V8,
     jp_omega: f64,
     k_bracket: f64,
-    b: [SMatrix<f64, 2, NDOF>; 2],
+    rotor_maps: [RotorMap; 2],
     pub forces: JournalForces,
-    lu: Option<SmallLu<NDOF>>,
+    lu: Option<RigLu>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
+    /// The unbalance's direction (sin, cos) of the angle Θ + unbalance angle it was last
+    /// taken at (a function of that angle alone, kept while it stays).
+    unbalance_dir: (f64, f64, f64),
 }
 
 impl RigSim {
@@ -114,12 +122,13 @@ impl RigSim {
             m: V8::from_fn(|i, _| mm[(i, i)]),
             jp_omega: p.j_p * p.speed,
             k_bracket: p.bracket_k,
-            b: [bu, bl],
+            rotor_maps: p.journal_rotor_maps(),
             int: Integration::new(&settings, Refactorisation::default(), State::zeros(NDOF, 0)),
             settings,
             forces,
             lu: None,
             max_eps: 0.0,
+            unbalance_dir: (f64::NAN, 0.0, 0.0),
             p,
         }
     }
@@ -195,18 +204,20 @@ impl RigSim {
 }
 
 impl RigSim {
-    /// The journal displacement and velocity of bearing `i` at (q, v).
+    /// The journal displacement and velocity of bearing `i` at (q, v): e = R r − h.
     fn journal(&self, i: usize, q: &V8, v: &V8) -> ([f64; 2], [f64; 2]) {
-        let (e, ed) = (self.b[i] * q, self.b[i] * v);
-        ([e[0], e[1]], [ed[0], ed[1]])
+        let r = &self.rotor_maps[i];
+        let h = 4 + 2 * i;
+        let (e, ed) = (r * q.fixed_rows::<4>(0), r * v.fixed_rows::<4>(0));
+        ([e[0] - q[h], e[1] - q[h + 1]], [ed[0] - v[h], ed[1] - v[h + 1]])
     }
 
     /// Both bearings' law at (q, v): force, tangent, ε (the largest ε is kept for the range
     /// check).
-    fn bearings(&mut self, q: &V8, v: &V8) -> [BearingState; 2] {
+    fn bearings(&mut self, q: &V8, v: &V8) -> [JournalTangent; 2] {
         let st = |i: usize| {
             let (e, ed) = self.journal(i, q, v);
-            self.forces.bearings[i].law.evaluate(e, ed, self.p.speed)
+            self.forces.bearings[i].law.evaluate_tangent(e, ed, self.p.speed)
         };
         let s = [st(0), st(1)];
         self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
@@ -225,11 +236,22 @@ impl RigSim {
         [s0.0, s1.0]
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces given.
-    fn residual_with(&self, at: &Point, forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
+    /// (sin, cos) of the unbalance's angle Θ + unbalance angle at rotor angle `theta`, kept
+    /// from the last call while the angle is the same.
+    fn unbalance_direction(&mut self, theta: f64) -> (f64, f64) {
+        let angle = theta + self.p.unbalance_angle;
+        if angle != self.unbalance_dir.0 {
+            let (sn, cs) = angle.sin_cos();
+            self.unbalance_dir = (angle, sn, cs);
+        }
+        (self.unbalance_dir.1, self.unbalance_dir.2)
+    }
+
+    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces and the
+    /// unbalance's direction (sin, cos) given; Bᵀ F = (Rᵀ F on the rotor, −F on the housing).
+    fn residual_with(&self, at: &Point, (sn, cs): (f64, f64), forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
         let (q, v, a) = (&at.q, &at.v, &at.a);
         let fu = self.p.unbalance_mass * self.p.unbalance_radius * self.p.speed * self.p.speed;
-        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
         let mut r = V8::from_fn(|i, _| self.m[i] * a[i]);
         r[2] += self.jp_omega * v[3];
         r[3] -= self.jp_omega * v[2];
@@ -238,24 +260,25 @@ impl RigSim {
         }
         r[0] -= fu * cs;
         r[1] -= fu * sn;
-        for (b, f) in self.b.iter().zip(forces) {
-            r -= b.transpose() * Vector2::new(f[0], f[1]);
+        for (i, (map, f)) in self.rotor_maps.iter().zip(forces).enumerate() {
+            let fv = Vector2::new(f[0], f[1]);
+            let mut rotor = r.fixed_rows_mut::<4>(0);
+            rotor -= map.transpose() * fv;
+            r[4 + 2 * i] += f[0];
+            r[5 + 2 * i] += f[1];
         }
         out.as_mut_slice().copy_from_slice(r.as_slice());
     }
 
-    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised.
-    fn factorise_with(&mut self, c: &Coefficients, st: &[BearingState; 2]) -> Result<(), String> {
-        let mut j = M8::from_diagonal(&(self.m * c.a));
-        j[(2, 3)] += c.v * self.jp_omega;
-        j[(3, 2)] -= c.v * self.jp_omega;
-        for i in 4..NDOF {
-            j[(i, i)] += c.q * self.k_bracket;
-        }
-        for (b, s) in self.b.iter().zip(st) {
-            j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
-        }
-        let lu = SmallLu::new(&j).ok_or("integration failed: effective matrix is singular")?;
+    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised ([`tangent`]).
+    fn factorise_with(&mut self, c: &Coefficients, st: &[JournalTangent; 2]) -> Result<(), String> {
+        let mut a0 = Matrix4::from_diagonal(&Vector4::from_fn(|i, _| self.m[i] * c.a));
+        a0[(2, 3)] += c.v * self.jp_omega;
+        a0[(3, 2)] -= c.v * self.jp_omega;
+        // the housings' own diagonal: one mass and one bracket stiffness for all four DOFs
+        let s = self.m[4] * c.a + c.q * self.k_bracket;
+        let d: [Matrix2<f64>; 2] = std::array::from_fn(|i| st[i].dfde * c.q + st[i].dfdv * c.v);
+        let lu = RigLu::new(&a0, s, &self.rotor_maps, &d).ok_or("integration failed: effective matrix is singular")?;
         self.lu = Some(lu);
         Ok(())
     }
@@ -278,7 +301,8 @@ impl Dynamics for RigSim {
             V8::from_column_slice(at.v.as_slice()),
         );
         let f = self.bearing_forces(&q, &v);
-        self.residual_with(at, &f, out);
+        let dir = self.unbalance_direction(at.theta);
+        self.residual_with(at, dir, &f, out);
         Ok(())
     }
 
@@ -298,7 +322,8 @@ impl Dynamics for RigSim {
         );
         let st = self.bearings(&q, &v);
         self.factorise_with(c, &st)?;
-        self.residual_with(at, &st.map(|s| s.force), out);
+        let dir = self.unbalance_direction(at.theta);
+        self.residual_with(at, dir, &st.map(|s| s.force), out);
         Ok(())
     }
 
