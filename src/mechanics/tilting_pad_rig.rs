@@ -188,23 +188,25 @@ impl RigParams {
         k
     }
 
-    /// The rotor part R of each journal map, upper and lower: the journal's displacement is
-    /// e = R (x, y, θx, θy) − (x_h, y_h), its housing's DOFs 4, 5 (upper) and 6, 7 (lower),
-    /// so B = [R, −I] ([`RigParams::journal_maps`]).
-    pub fn journal_rotor_maps(&self) -> [SMatrix<f64, 2, 4>; 2] {
+    /// The arm ρ of each journal, upper and lower (ρ = ±span/2): the journal's displacement
+    /// relative to its housing is e = (x + ρ θy − x_h, y − ρ θx − y_h), the housing's DOFs
+    /// 4, 5 (upper) and 6, 7 (lower) ([`RigParams::journal_maps`]).
+    pub fn journal_arms(&self) -> [f64; 2] {
         let a = self.span / 2.0;
-        let map = |arm: f64| SMatrix::<f64, 2, 4>::new(1.0, 0.0, 0.0, arm, 0.0, 1.0, -arm, 0.0);
-        [map(a), map(-a)]
+        [a, -a]
     }
 
-    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing:
-    /// B = [R, −I] on the rotor and the bearing's housing ([`RigParams::journal_rotor_maps`]).
+    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing
+    /// ([`RigParams::journal_arms`]).
     pub fn journal_maps(&self) -> [SMatrix<f64, 2, NDOF>; 2] {
-        let rotor = self.journal_rotor_maps();
+        let arms = self.journal_arms();
         std::array::from_fn(|i| {
             let mut b = SMatrix::<f64, 2, NDOF>::zeros();
-            b.fixed_view_mut::<2, 4>(0, 0).copy_from(&rotor[i]);
+            b[(0, 0)] = 1.0;
+            b[(0, 3)] = arms[i];
             b[(0, 4 + 2 * i)] = -1.0;
+            b[(1, 1)] = 1.0;
+            b[(1, 2)] = -arms[i];
             b[(1, 5 + 2 * i)] = -1.0;
             b
         })

@@ -50,9 +50,9 @@ use crate::mechanics::tilting_pad_rig::{RigParams, NDOF};
 use crate::solver::genalpha::Kinematics;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, Matrix2, Matrix4, SVector, Vector2, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix4, SVector, Vector4};
 use std::sync::Arc;
-use tangent::{RigLu, RotorMap};
+use tangent::RigLu;
 
 type V8 = SVector<f64, NDOF>;
 
@@ -84,14 +84,14 @@ pub struct RigSim {
     settings: SolverSettings,
     /// Time, rotor angle Θ = Ω t, the 8 DOFs.
     int: Integration,
-    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journal maps' rotor
-    /// parts R (e = R r − h).
+    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journals' arms ρ
+    /// (e = (x + ρ θy − x_h, y − ρ θx − y_h)).
     m: V8,
     jp_omega: f64,
     k_bracket: f64,
-    rotor_maps: [RotorMap; 2],
+    arms: [f64; 2],
     pub forces: JournalForces,
-    lu: Option<RigLu>,
+    lu: RigLu,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
     /// The unbalance's direction (sin, cos) of the angle Θ + unbalance angle it was last
@@ -122,11 +122,11 @@ impl RigSim {
             m: V8::from_fn(|i, _| mm[(i, i)]),
             jp_omega: p.j_p * p.speed,
             k_bracket: p.bracket_k,
-            rotor_maps: p.journal_rotor_maps(),
+            arms: p.journal_arms(),
             int: Integration::new(&settings, Refactorisation::default(), State::zeros(NDOF, 0)),
             settings,
             forces,
-            lu: None,
+            lu: RigLu::default(),
             max_eps: 0.0,
             unbalance_dir: (f64::NAN, 0.0, 0.0),
             p,
@@ -204,12 +204,12 @@ impl RigSim {
 }
 
 impl RigSim {
-    /// The journal displacement and velocity of bearing `i` at (q, v): e = R r − h.
+    /// The journal displacement and velocity of bearing `i` at (q, v):
+    /// e = (x + ρ θy − x_h, y − ρ θx − y_h).
     fn journal(&self, i: usize, q: &V8, v: &V8) -> ([f64; 2], [f64; 2]) {
-        let r = &self.rotor_maps[i];
-        let h = 4 + 2 * i;
-        let (e, ed) = (r * q.fixed_rows::<4>(0), r * v.fixed_rows::<4>(0));
-        ([e[0] - q[h], e[1] - q[h + 1]], [ed[0] - v[h], ed[1] - v[h + 1]])
+        let (rho, h) = (self.arms[i], 4 + 2 * i);
+        let e = |q: &V8| [q[0] + rho * q[3] - q[h], q[1] - rho * q[2] - q[h + 1]];
+        (e(q), e(v))
     }
 
     /// Both bearings' law at (q, v): force, tangent, ε (the largest ε is kept for the range
@@ -248,7 +248,8 @@ impl RigSim {
     }
 
     /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces and the
-    /// unbalance's direction (sin, cos) given; Bᵀ F = (Rᵀ F on the rotor, −F on the housing).
+    /// unbalance's direction (sin, cos) given; Bᵀ F = (F_x, F_y, −ρ F_y, ρ F_x) on the rotor,
+    /// −F on the housing.
     fn residual_with(&self, at: &Point, (sn, cs): (f64, f64), forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
         let (q, v, a) = (&at.q, &at.v, &at.a);
         let fu = self.p.unbalance_mass * self.p.unbalance_radius * self.p.speed * self.p.speed;
@@ -260,10 +261,11 @@ impl RigSim {
         }
         r[0] -= fu * cs;
         r[1] -= fu * sn;
-        for (i, (map, f)) in self.rotor_maps.iter().zip(forces).enumerate() {
-            let fv = Vector2::new(f[0], f[1]);
-            let mut rotor = r.fixed_rows_mut::<4>(0);
-            rotor -= map.transpose() * fv;
+        for (i, (&rho, f)) in self.arms.iter().zip(forces).enumerate() {
+            r[0] -= f[0];
+            r[1] -= f[1];
+            r[2] += rho * f[1];
+            r[3] -= rho * f[0];
             r[4 + 2 * i] += f[0];
             r[5 + 2 * i] += f[1];
         }
@@ -278,8 +280,9 @@ impl RigSim {
         // the housings' own diagonal: one mass and one bracket stiffness for all four DOFs
         let s = self.m[4] * c.a + c.q * self.k_bracket;
         let d: [Matrix2<f64>; 2] = std::array::from_fn(|i| st[i].dfde * c.q + st[i].dfdv * c.v);
-        let lu = RigLu::new(&a0, s, &self.rotor_maps, &d).ok_or("integration failed: effective matrix is singular")?;
-        self.lu = Some(lu);
+        if !self.lu.factorise(&a0, s, self.arms, &d) {
+            return Err("integration failed: effective matrix is singular".into());
+        }
         Ok(())
     }
 }
@@ -334,12 +337,13 @@ impl Dynamics for RigSim {
     }
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
-        let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
         let x: &mut [f64; NDOF] = r
             .as_mut_slice()
             .try_into()
             .map_err(|_| "residual of the wrong length")?;
-        lu.solve_in_place(x);
+        if !self.lu.solve_in_place(x) {
+            return Err("no factorised tangent".into());
+        }
         Ok(())
     }
 
@@ -445,7 +449,7 @@ impl MachineSim for RigSim {
         let mut int = self.int.clone();
         int.load(r, NDOF, 0)?;
         self.int = int;
-        self.lu = None;
+        self.lu.clear();
         Ok(())
     }
 

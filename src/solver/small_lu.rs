@@ -22,23 +22,36 @@ pub struct SmallLu<const N: usize> {
 }
 
 impl<const N: usize> SmallLu<N> {
+    /// The factors of the identity (no swaps).
+    pub fn identity() -> Self {
+        SmallLu {
+            lu: std::array::from_fn(|j| std::array::from_fn(|k| if j == k { 1.0 } else { 0.0 })),
+            swaps: std::array::from_fn(|i| i),
+        }
+    }
+
     /// Factorise `a`; `None` when a pivot is exactly zero (the matrix is singular).
     pub fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
-        let mut lu = [[0.0; N]; N];
-        for (j, row) in lu.iter_mut().enumerate() {
-            for (k, x) in row.iter_mut().enumerate() {
-                *x = a[(j, k)];
-            }
-        }
+        Self::from_rows(std::array::from_fn(|j| std::array::from_fn(|k| a[(j, k)])))
+    }
+
+    /// Factorise the matrix of rows `lu[j][k]` ([`SmallLu::new`] without the copy).
+    #[inline]
+    pub fn from_rows(mut lu: [[f64; N]; N]) -> Option<Self> {
         let mut swaps = [0; N];
         let mut singular = false;
+        // (loops over the whole range with the triangle as a condition: constant trip counts,
+        // which the compiler unrolls for a small N)
         for i in 0..N {
             let mut piv = i;
             let mut best = lu[i][i].abs();
-            for (j, row) in lu.iter().enumerate().skip(i + 1) {
-                if row[i].abs() > best {
-                    best = row[i].abs();
-                    piv = j;
+            for j in 0..N {
+                if j > i {
+                    let v = lu[j][i].abs();
+                    if v > best {
+                        best = v;
+                        piv = j;
+                    }
                 }
             }
             swaps[i] = piv;
@@ -48,15 +61,19 @@ impl<const N: usize> SmallLu<N> {
                 singular = true;
                 continue;
             }
-            lu.swap(i, piv);
+            if piv != i {
+                lu.swap(i, piv);
+            }
             let inv = 1.0 / diag;
-            let (top, below) = lu.split_at_mut(i + 1);
-            let pivot_row = &top[i];
-            for row in below.iter_mut() {
-                let l = row[i] * inv;
-                row[i] = l;
-                for k in i + 1..N {
-                    row[k] -= pivot_row[k] * l;
+            for j in 0..N {
+                if j > i {
+                    let l = lu[j][i] * inv;
+                    lu[j][i] = l;
+                    for k in 0..N {
+                        if k > i {
+                            lu[j][k] -= lu[i][k] * l;
+                        }
+                    }
                 }
             }
         }
@@ -64,23 +81,31 @@ impl<const N: usize> SmallLu<N> {
     }
 
     /// Solve A x = b in place (`b` becomes x).
+    #[inline]
     pub fn solve_in_place(&self, b: &mut [f64; N]) {
-        for (i, &p) in self.swaps.iter().enumerate() {
-            b.swap(i, p);
+        for i in 0..N {
+            let p = self.swaps[i];
+            if p != i {
+                b.swap(i, p);
+            }
         }
         // L y = P b (unit diagonal), column by column as nalgebra does
         for i in 0..N {
             let c = b[i];
-            for j in i + 1..N {
-                b[j] -= c * self.lu[j][i];
+            for j in 0..N {
+                if j > i {
+                    b[j] -= c * self.lu[j][i];
+                }
             }
         }
         // U x = y
         for i in (0..N).rev() {
             let c = b[i] / self.lu[i][i];
             b[i] = c;
-            for j in 0..i {
-                b[j] -= c * self.lu[j][i];
+            for j in 0..N {
+                if j < i {
+                    b[j] -= c * self.lu[j][i];
+                }
             }
         }
     }
@@ -139,6 +164,10 @@ mod tests {
         let mut a = SMatrix::<f64, 3, 3>::identity();
         a[(1, 1)] = 0.0;
         assert!(SmallLu::new(&a).is_none());
+        assert_eq!(
+            SmallLu::new(&SMatrix::<f64, 3, 3>::identity()),
+            Some(SmallLu::identity())
+        );
         let x = SmallLu::new(&(SMatrix::<f64, 3, 3>::identity() * 2.0)).expect("regular");
         let mut b = [2.0, 4.0, 6.0];
         x.solve_in_place(&mut b);

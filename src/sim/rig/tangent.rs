@@ -2,8 +2,8 @@
 //! housings (block Gaussian elimination, [GVL, §3.2]).
 //!
 //! With the rotor DOFs r = (x, y, θx, θy) and the housings h₁ = (x_u, y_u), h₂ = (x_l, y_l),
-//! each journal map is B_i = [R_i, −I] (e_i = R_i r − h_i,
-//! [`RigParams::journal_rotor_maps`](crate::mechanics::tilting_pad_rig::RigParams::journal_rotor_maps)).
+//! each journal map is B_i = [R_i, −I]: e_i = R_i r − h_i, R_i = [I, ρ_i L] with the journal's
+//! arm ρ_i and L = [0 1; −1 0] ([`RigParams::journal_arms`](crate::mechanics::tilting_pad_rig::RigParams::journal_arms)).
 //! With the film's Newton block D_i = c_q ∂F/∂e + c_v ∂F/∂ė of bearing i, the tangent
 //! c_a M + c_v C + c_q K − Σ B_iᵀ D_i B_i is the arrow matrix
 //!
@@ -17,8 +17,8 @@
 //!
 //!   S = A₀ − Σ R_iᵀ (D_i + D_i H_i⁻¹ D_i) R_i = A₀ − Σ s R_iᵀ W_i R_i
 //!
-//! (the film in series with the housing on its bracket), factorised with partial pivoting
-//! ([`SmallLu`]). A solve J x = b: x_r = S⁻¹ (b_r − Σ R_iᵀ W_i b_i), then
+//! (the film in series with the housing on its bracket; R_iᵀ G R_i = [G, ρ G L; ρ Lᵀ G, ρ² Lᵀ G L]),
+//! factorised with partial pivoting ([`SmallLu`]). A solve J x = b: x_r = S⁻¹ (b_r − Σ R_iᵀ W_i b_i), then
 //! x_i = H_i⁻¹ b_i − W_i R_i x_r.
 //!
 //! The housing blocks are pivots taken without a search, so they are taken only where
@@ -31,10 +31,7 @@
 //! with partial pivoting ([`SmallLu`] of 8 × 8), as before.
 
 use crate::solver::small_lu::SmallLu;
-use nalgebra::{Matrix2, Matrix4, SMatrix, Vector2, Vector4};
-
-/// The rotor part R of a journal map (2 × 4).
-pub type RotorMap = SMatrix<f64, 2, 4>;
+use nalgebra::{Matrix2, Matrix4, SMatrix, Vector2};
 
 /// DOFs of the rig: the rotor's 4, then two for each housing.
 const N: usize = 8;
@@ -48,22 +45,26 @@ pub struct Housing {
     w: Matrix2<f64>,
 }
 
-/// The factorised tangent.
-#[derive(Clone, Debug, PartialEq)]
-pub enum RigLu {
+/// Which factors hold the tangent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    /// None yet (or the last factorisation found J singular).
+    Empty,
     /// The housings eliminated, the rotor's Schur complement factorised.
-    Block {
-        housings: [Housing; 2],
-        rotor: [RotorMap; 2],
-        schur: SmallLu<4>,
-    },
-    /// The whole tangent (a housing block fails the dominance test).
-    Dense(SmallLu<N>),
+    Block,
+    /// The whole tangent (a housing block failed the dominance test).
+    Dense,
 }
 
-/// ‖m‖₁ of a 4 × 2 matrix (largest column sum of |m_ij|).
-fn norm1_4x2(m: &SMatrix<f64, 4, 2>) -> f64 {
-    m.column(0).abs().sum().max(m.column(1).abs().sum())
+/// The factorised tangent, factorised in place ([`RigLu::factorise`]: a factorisation moves
+/// no factors).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RigLu {
+    kind: Kind,
+    housings: [Housing; 2],
+    arms: [f64; 2],
+    schur: SmallLu<4>,
+    dense: SmallLu<N>,
 }
 
 /// ‖m‖₁ of a 2 × 2 matrix.
@@ -86,81 +87,150 @@ fn inverse2(h: &Matrix2<f64>) -> Option<Matrix2<f64>> {
     ))
 }
 
-impl RigLu {
-    /// Factorise J of the rotor's `a0` (c_a M + c_v C on the rotor DOFs), the housings'
-    /// diagonal `s`, the journals' rotor maps and film blocks `d` (module docs); `None` when
-    /// J is singular.
-    pub fn new(a0: &Matrix4<f64>, s: f64, rotor: &[RotorMap; 2], d: &[Matrix2<f64>; 2]) -> Option<Self> {
-        Self::block(a0, s, rotor, d).or_else(|| SmallLu::new(&Self::assemble(a0, s, rotor, d)).map(RigLu::Dense))
-    }
+/// R x = (x₀ + ρ x₃, x₁ − ρ x₂) of the arm ρ.
+#[inline]
+fn rotor_map(rho: f64, x: &[f64; 4]) -> Vector2<f64> {
+    Vector2::new(x[0] + rho * x[3], x[1] - rho * x[2])
+}
 
-    /// The block factorisation, `None` where a housing block fails the dominance test or the
-    /// Schur complement is singular (then [`RigLu::new`] factorises the whole tangent, which
-    /// finds the same singularity or pivots around it).
-    fn block(a0: &Matrix4<f64>, s: f64, rotor: &[RotorMap; 2], d: &[Matrix2<f64>; 2]) -> Option<Self> {
-        let mut schur = *a0;
-        let mut housings = [Housing {
+/// The journal map B = [I, ρ L, −I on housing i] (2 × 8) of journal `i` with the arm ρ.
+pub fn journal_map(i: usize, rho: f64) -> SMatrix<f64, 2, N> {
+    let mut b = SMatrix::<f64, 2, N>::zeros();
+    b[(0, 0)] = 1.0;
+    b[(0, 3)] = rho;
+    b[(0, 4 + 2 * i)] = -1.0;
+    b[(1, 1)] = 1.0;
+    b[(1, 2)] = -rho;
+    b[(1, 5 + 2 * i)] = -1.0;
+    b
+}
+
+impl Default for RigLu {
+    fn default() -> Self {
+        let none = Housing {
             h_inv: Matrix2::zeros(),
             w: Matrix2::zeros(),
-        }; 2];
-        for (i, (r, d)) in rotor.iter().zip(d).enumerate() {
-            let h_inv = inverse2(&(Matrix2::from_diagonal_element(s) - d))?;
-            let multipliers = norm1_4x2(&(r.transpose() * d)) * norm1_2x2(&h_inv);
-            if !(multipliers <= 1.0) {
-                return None;
-            }
-            let w = h_inv * d;
-            schur -= r.transpose() * (w * s) * r;
-            housings[i] = Housing { h_inv, w };
+        };
+        RigLu {
+            kind: Kind::Empty,
+            housings: [none; 2],
+            arms: [0.0; 2],
+            schur: SmallLu::identity(),
+            dense: SmallLu::identity(),
         }
-        Some(RigLu::Block {
-            housings,
-            rotor: *rotor,
-            schur: SmallLu::new(&schur)?,
-        })
+    }
+}
+
+impl RigLu {
+    /// Factorise J of the rotor's `a0` (c_a M + c_v C on the rotor DOFs), the housings'
+    /// diagonal `s`, the journals' arms and film blocks `d` (module docs); `false` (and no
+    /// factors) when J is singular.
+    pub fn factorise(&mut self, a0: &Matrix4<f64>, s: f64, arms: [f64; 2], d: &[Matrix2<f64>; 2]) -> bool {
+        self.kind = if self.block(a0, s, arms, d) {
+            Kind::Block
+        } else {
+            match SmallLu::new(&Self::assemble(a0, s, arms, d)) {
+                Some(lu) => {
+                    self.dense = lu;
+                    Kind::Dense
+                }
+                None => Kind::Empty,
+            }
+        };
+        self.kind != Kind::Empty
     }
 
-    /// The whole 8 × 8 tangent J (module docs).
-    pub fn assemble(a0: &Matrix4<f64>, s: f64, rotor: &[RotorMap; 2], d: &[Matrix2<f64>; 2]) -> SMatrix<f64, N, N> {
-        let mut j = SMatrix::<f64, N, N>::zeros();
+    /// Forget the factors (a solve then fails).
+    pub fn clear(&mut self) {
+        self.kind = Kind::Empty;
+    }
+
+    /// The block factorisation, `false` where a housing block fails the dominance test or
+    /// the Schur complement is singular (then [`RigLu::factorise`] factorises the whole
+    /// tangent, which finds the same singularity or pivots around it).
+    fn block(&mut self, a0: &Matrix4<f64>, s: f64, arms: [f64; 2], d: &[Matrix2<f64>; 2]) -> bool {
+        let mut schur: [[f64; 4]; 4] = std::array::from_fn(|j| std::array::from_fn(|k| a0[(j, k)]));
+        for (i, (&rho, d)) in arms.iter().zip(d).enumerate() {
+            let Some(h_inv) = inverse2(&(Matrix2::from_diagonal_element(s) - d)) else {
+                return false;
+            };
+            // ‖R_iᵀ D_i‖₁ = (1 + |ρ|) ‖D_i‖₁: column j of R_iᵀ D_i is (d_0j, d_1j, −ρ d_1j, ρ d_0j)
+            let multipliers = (1.0 + rho.abs()) * norm1_2x2(d) * norm1_2x2(&h_inv);
+            if !(multipliers <= 1.0) {
+                return false;
+            }
+            let w = h_inv * d;
+            let g = w * s;
+            let (g00, g01, g10, g11) = (g[(0, 0)], g[(0, 1)], g[(1, 0)], g[(1, 1)]);
+            let r2 = rho * rho;
+            let rtgr = [
+                [g00, g01, -rho * g01, rho * g00],
+                [g10, g11, -rho * g11, rho * g10],
+                [-rho * g10, -rho * g11, r2 * g11, -r2 * g10],
+                [rho * g00, rho * g01, -r2 * g01, r2 * g00],
+            ];
+            for (row, sub) in schur.iter_mut().zip(&rtgr) {
+                for (x, y) in row.iter_mut().zip(sub) {
+                    *x -= y;
+                }
+            }
+            self.housings[i] = Housing { h_inv, w };
+        }
+        match SmallLu::from_rows(schur) {
+            Some(lu) => {
+                self.schur = lu;
+                self.arms = arms;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The whole 8 × 8 tangent J = [A₀, 0; 0, s I] − Σ B_iᵀ D_i B_i (module docs).
+    pub fn assemble(a0: &Matrix4<f64>, s: f64, arms: [f64; 2], d: &[Matrix2<f64>; 2]) -> SMatrix<f64, N, N> {
+        let mut j = SMatrix::<f64, N, N>::from_diagonal_element(s);
         j.fixed_view_mut::<4, 4>(0, 0).copy_from(a0);
-        for (i, (r, d)) in rotor.iter().zip(d).enumerate() {
-            let h = 4 + 2 * i;
-            let mut rr = j.fixed_view_mut::<4, 4>(0, 0);
-            rr -= r.transpose() * d * r;
-            j.fixed_view_mut::<4, 2>(0, h).copy_from(&(r.transpose() * d));
-            j.fixed_view_mut::<2, 4>(h, 0).copy_from(&(d * r));
-            j.fixed_view_mut::<2, 2>(h, h)
-                .copy_from(&(Matrix2::from_diagonal_element(s) - d));
+        for (i, (&rho, d)) in arms.iter().zip(d).enumerate() {
+            let b = journal_map(i, rho);
+            j -= b.transpose() * d * b;
         }
         j
     }
 
-    /// Solve J x = b in place (`b` becomes x).
-    pub fn solve_in_place(&self, b: &mut [f64; N]) {
-        match self {
-            RigLu::Dense(lu) => lu.solve_in_place(b),
-            RigLu::Block { housings, rotor, schur } => {
+    /// Solve J x = b in place (`b` becomes x); `false` (b unchanged) without factors.
+    pub fn solve_in_place(&self, b: &mut [f64; N]) -> bool {
+        match self.kind {
+            Kind::Empty => return false,
+            Kind::Dense => self.dense.solve_in_place(b),
+            Kind::Block => {
                 let mut br = [b[0], b[1], b[2], b[3]];
                 let mut z = [Vector2::zeros(); 2];
-                for (i, (hs, r)) in housings.iter().zip(rotor).enumerate() {
+                for (i, (hs, &rho)) in self.housings.iter().zip(&self.arms).enumerate() {
                     let bh = Vector2::new(b[4 + 2 * i], b[5 + 2 * i]);
                     z[i] = hs.h_inv * bh;
-                    let t = r.transpose() * (hs.w * bh);
-                    for (x, t) in br.iter_mut().zip(t.iter()) {
-                        *x -= t;
-                    }
+                    // b_r −= R_iᵀ W_i b_i, R_iᵀ t = (t₀, t₁, −ρ t₁, ρ t₀)
+                    let t = hs.w * bh;
+                    br[0] -= t[0];
+                    br[1] -= t[1];
+                    br[2] += rho * t[1];
+                    br[3] -= rho * t[0];
                 }
-                schur.solve_in_place(&mut br);
-                let xr = Vector4::from(br);
+                self.schur.solve_in_place(&mut br);
                 b[..4].copy_from_slice(&br);
-                for (i, (hs, r)) in housings.iter().zip(rotor).enumerate() {
-                    let xh = z[i] - hs.w * (r * xr);
+                for (i, (hs, &rho)) in self.housings.iter().zip(&self.arms).enumerate() {
+                    let xh = z[i] - hs.w * rotor_map(rho, &br);
                     b[4 + 2 * i] = xh[0];
                     b[5 + 2 * i] = xh[1];
                 }
             }
         }
+        true
+    }
+
+    /// Whether the housings were eliminated (else the whole tangent was factorised).
+    #[cfg(test)]
+    fn is_block(&self) -> bool {
+        self.kind == Kind::Block
     }
 }
 
@@ -169,10 +239,9 @@ mod tests {
     use super::*;
     use nalgebra::SVector;
 
-    /// The rig's rotor maps at half span `a`.
-    fn maps(a: f64) -> [RotorMap; 2] {
-        let m = |arm: f64| RotorMap::new(1.0, 0.0, 0.0, arm, 0.0, 1.0, -arm, 0.0);
-        [m(a), m(-a)]
+    /// The rig's arms at half span `a`.
+    fn maps(a: f64) -> [f64; 2] {
+        [a, -a]
     }
 
     struct Cases(u64);
@@ -188,8 +257,9 @@ mod tests {
     /// A tangent of the rig's form: rotor mass and gyroscopic terms, films of scale `film`
     /// against the housing diagonal `s`.
     #[allow(clippy::type_complexity)]
-    fn case(g: &mut Cases, film: f64, s: f64) -> (Matrix4<f64>, f64, [RotorMap; 2], [Matrix2<f64>; 2]) {
-        let mut a0 = Matrix4::from_diagonal(&Vector4::new(7.0, 7.0, 0.12, 0.12).map(|x| x * (1.0 + 0.2 * g.next())));
+    fn case(g: &mut Cases, film: f64, s: f64) -> (Matrix4<f64>, f64, [f64; 2], [Matrix2<f64>; 2]) {
+        let mut a0 =
+            Matrix4::from_diagonal(&nalgebra::Vector4::new(7.0, 7.0, 0.12, 0.12).map(|x| x * (1.0 + 0.2 * g.next())));
         let gyro = 1e-3 * g.next();
         a0[(2, 3)] += gyro;
         a0[(3, 2)] -= gyro;
@@ -216,12 +286,13 @@ mod tests {
             // near film ~ s / a: ‖R_iᵀ D_i‖₁ ~ (1 + a) film against ‖H_i⁻¹‖₁ ~ 1 / (s + film))
             let film = 10f64.powf(-3.0 + 5.0 * (k as f64 / 299.0));
             let (a0, s, r, d) = case(&mut g, film, 0.8);
-            let lu = RigLu::new(&a0, s, &r, &d).expect("regular");
-            let j = RigLu::assemble(&a0, s, &r, &d);
+            let mut lu = RigLu::default();
+            assert!(lu.factorise(&a0, s, r, &d), "case {k}: regular");
+            let j = RigLu::assemble(&a0, s, r, &d);
             let b = SVector::<f64, N>::from_fn(|_, _| g.next());
             let mut x = [0.0; N];
             x.copy_from_slice(b.as_slice());
-            lu.solve_in_place(&mut x);
+            assert!(lu.solve_in_place(&mut x));
             let mut y = b;
             assert!(j.lu().solve_mut(&mut y));
             assert!(
@@ -237,12 +308,11 @@ mod tests {
                     y[i]
                 );
             }
-            match lu {
-                RigLu::Block { .. } => {
-                    blocks += 1;
-                    assert!(film < 30.0, "case {k}: film {film} taken as a block");
-                }
-                RigLu::Dense(_) => assert!(film > 0.3, "case {k}: film {film} not taken as a block"),
+            if lu.is_block() {
+                blocks += 1;
+                assert!(film < 30.0, "case {k}: film {film} taken as a block");
+            } else {
+                assert!(film > 0.3, "case {k}: film {film} not taken as a block");
             }
         }
         // both ways taken
@@ -258,16 +328,46 @@ mod tests {
             Matrix2::from_diagonal_element(0.5),
             Matrix2::from_diagonal_element(-0.1),
         ];
-        let lu = RigLu::new(&a0, s, &r, &d).expect("regular");
-        assert!(matches!(lu, RigLu::Dense(_)));
-        let j = RigLu::assemble(&a0, s, &r, &d);
+        let mut lu = RigLu::default();
+        assert!(lu.factorise(&a0, s, r, &d));
+        assert!(!lu.is_block());
+        let j = RigLu::assemble(&a0, s, r, &d);
         let b = SVector::<f64, N>::from_fn(|i, _| 1.0 + i as f64);
         let mut x = [0.0; N];
         x.copy_from_slice(b.as_slice());
-        lu.solve_in_place(&mut x);
+        assert!(lu.solve_in_place(&mut x));
         assert!(residual(&j, &x, &b) < 1e-14);
-        // no rotor inertia and no film: the rotor rows are zero
+        // no rotor inertia and no film: the rotor rows are zero, no factors, no solve
         let none = [Matrix2::zeros(); 2];
-        assert!(RigLu::new(&Matrix4::zeros(), s, &r, &none).is_none());
+        assert!(!lu.factorise(&Matrix4::zeros(), s, r, &none));
+        assert!(!lu.solve_in_place(&mut x));
+        // and a regular tangent after it is factorised again
+        assert!(lu.factorise(&a0, s, r, &d));
+        lu.clear();
+        assert!(!lu.solve_in_place(&mut x));
+    }
+
+    #[test]
+    fn the_journal_maps_are_the_rigs() {
+        let p = crate::mechanics::tilting_pad_rig::RigParams {
+            mass: 12.0,
+            j_d: 0.17,
+            j_p: 0.018,
+            span: 0.45,
+            bracket_k: 5e8,
+            housing_mass: 0.5,
+            speed: 157.0,
+            steps_per_rev: 480,
+            unbalance_mass: 0.08,
+            unbalance_radius: 0.07,
+            unbalance_angle: 0.0,
+        };
+        let (arms, b) = (p.journal_arms(), p.journal_maps());
+        for i in 0..2 {
+            assert_eq!(journal_map(i, arms[i]), b[i]);
+            let x = [0.3, -0.7, 1.1, 2.3];
+            let q = nalgebra::SVector::<f64, N>::from_fn(|j, _| if j < 4 { x[j] } else { 0.0 });
+            assert_eq!(rotor_map(arms[i], &x), b[i] * q);
+        }
     }
 }
