@@ -206,7 +206,8 @@ impl TiltingPadForce {
     /// left zero. The local displacement T e = (|e|, 0) meets the stiffness's first column
     /// (k_ξξ, k_ηξ) alone: a force ([`Need::Force`]) takes that column and the damping; a
     /// tangent ([`Need::Tangent`]) the whole stiffness (for K_T) with the derivatives of its
-    /// first column, and the damping with its derivatives. The curves are evaluated only
+    /// first column, and the damping with its derivatives; the tangent off the centre
+    /// ([`Need::Slopes`]) that column and the damping with their derivatives. The curves are evaluated only
     /// where asked ([`super::table_bank::BankPoint`]), by the arithmetic of a full
     /// evaluation: every entry computed is the same to the last bit whatever `need`.
     // always inlined: `need` is then a constant, and each coefficient's path is decided by
@@ -227,10 +228,10 @@ impl TiltingPadForce {
                 self.coefficient(bank.as_ref(), &model, eps, psi, kscale, $coef, $slope)
             };
         }
-        let tangent = need == Need::Tangent;
+        let (tangent, whole) = (need != Need::Force, need == Need::Tangent);
         // value, ∂/∂ε, ∂/∂α of each coefficient
         let (kxx, kex) = (at!(K::Kxixi, tangent), at!(K::Ketaxi, tangent));
-        let (kxe, kee) = if tangent {
+        let (kxe, kee) = if whole {
             (at!(K::Kxieta, false), at!(K::Ketaeta, false))
         } else {
             ([0.0; 3], [0.0; 3])
@@ -326,7 +327,7 @@ impl TiltingPadForce {
     /// [`JournalForce::evaluate`]: force, tangent, load angle and the fixed-frame matrices.
     #[inline]
     fn state(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> BearingState {
-        let (t, centred, k_fixed, c_fixed) = self.tangent(e, v, omega);
+        let (t, centred, k_fixed, c_fixed) = self.tangent(e, v, omega, Need::Tangent);
         let alpha = if centred { self.first_pivot } else { e[1].atan2(e[0]) };
         BearingState {
             force: t.force,
@@ -342,21 +343,35 @@ impl TiltingPadForce {
 
     /// Force, tangent and ε ([`JournalForce::evaluate_tangent`]), whether the journal is
     /// centred, and the fixed-frame K_T and C_T: what [`TiltingPadForce::state`] takes, the
-    /// load angle aside (a tangent needs none: its direction is e/|e|).
-    // always inlined: a caller that drops K_T does not compute it off the centre
+    /// load angle aside (a tangent needs none: its direction is e/|e|). `need` is
+    /// [`Need::Tangent`], or [`Need::Slopes`] for a caller that drops K_T: off the centre
+    /// the tangent takes the stiffness's first column alone, and K_T is then that column's.
+    // always inlined: `need` is then a constant, and a caller that drops K_T does not compute it
     #[inline(always)]
-    fn tangent(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> (JournalTangent, bool, Matrix2<f64>, Matrix2<f64>) {
+    fn tangent(
+        &self,
+        e: [f64; 2],
+        v: [f64; 2],
+        omega: f64,
+        need: Need,
+    ) -> (JournalTangent, bool, Matrix2<f64>, Matrix2<f64>) {
         let vv = Vector2::new(v[0], v[1]);
         let p = self.polar(e);
         let (r, eps, cb) = (p.r, p.eps, self.clearance);
         let (ca, sa) = (p.ca, p.sa);
         let kscale = omega / self.curves.omega_ref;
-        let (k, c) = self.local(eps, p.psi, kscale, Need::Tangent);
+        let (k, c) = self.local(eps, p.psi, kscale, need);
         let (t, dt) = rot(sa, ca);
         let w = t * vv;
         let kcol = Vector2::new(k[0][(0, 0)], k[0][(1, 0)]);
         let [f_loc, force] = Self::film_force(&p, &k[0], &c[0], &t, &vv);
-        let k_fixed = t.transpose() * k[0] * t;
+        // the centre's tangent is −K_T, of the whole stiffness
+        let k_whole = if need == Need::Slopes && p.centred {
+            self.local(eps, p.psi, kscale, Need::Tangent).0[0]
+        } else {
+            k[0]
+        };
+        let k_fixed = t.transpose() * k_whole * t;
         let c_fixed = t.transpose() * c[0] * t;
         let (dfde, dfdv) = if p.centred {
             // Limit at e = 0 along α = θ₀: only the r-derivative of the stiffness term and
@@ -403,6 +418,9 @@ enum Need {
     Force,
     /// Every coefficient, with the derivatives the tangent takes.
     Tangent,
+    /// The coefficients of the force with the derivatives the tangent takes (the tangent
+    /// off the centre: the rest of the stiffness meets no displacement).
+    Slopes,
 }
 
 /// The journal's displacement in polar form ([`TiltingPadForce::polar`]).
@@ -462,7 +480,7 @@ impl JournalForce for TiltingPadForce {
     }
 
     fn evaluate_tangent(&self, e: [f64; 2], v: [f64; 2], omega: f64) -> JournalTangent {
-        self.tangent(e, v, omega).0
+        self.tangent(e, v, omega, Need::Slopes).0
     }
 
     fn eps_max(&self) -> f64 {
