@@ -40,18 +40,13 @@ impl<const N: usize> SmallLu<N> {
     pub fn from_rows(mut lu: [[f64; N]; N]) -> Option<Self> {
         let mut swaps = [0; N];
         let mut singular = false;
-        // (loops over the whole range with the triangle as a condition: constant trip counts,
-        // which the compiler unrolls for a small N)
         for i in 0..N {
             let mut piv = i;
             let mut best = lu[i][i].abs();
-            for j in 0..N {
-                if j > i {
-                    let v = lu[j][i].abs();
-                    if v > best {
-                        best = v;
-                        piv = j;
-                    }
+            for (j, row) in lu.iter().enumerate().skip(i + 1) {
+                if row[i].abs() > best {
+                    best = row[i].abs();
+                    piv = j;
                 }
             }
             swaps[i] = piv;
@@ -61,18 +56,30 @@ impl<const N: usize> SmallLu<N> {
                 singular = true;
                 continue;
             }
-            if piv != i {
-                lu.swap(i, piv);
-            }
+            lu.swap(i, piv);
             let inv = 1.0 / diag;
-            for j in 0..N {
-                if j > i {
-                    let l = lu[j][i] * inv;
-                    lu[j][i] = l;
-                    for k in 0..N {
-                        if k > i {
-                            lu[j][k] -= lu[i][k] * l;
+            if N <= UNROLLED {
+                // the same updates by loops of constant trip count, the triangle a condition
+                // (unrolled whole by the compiler for a small N)
+                for j in 0..N {
+                    if j > i {
+                        let l = lu[j][i] * inv;
+                        lu[j][i] = l;
+                        for k in 0..N {
+                            if k > i {
+                                lu[j][k] -= lu[i][k] * l;
+                            }
                         }
+                    }
+                }
+            } else {
+                let (top, below) = lu.split_at_mut(i + 1);
+                let pivot_row = &top[i];
+                for row in below.iter_mut() {
+                    let l = row[i] * inv;
+                    row[i] = l;
+                    for k in i + 1..N {
+                        row[k] -= pivot_row[k] * l;
                     }
                 }
             }
@@ -83,33 +90,52 @@ impl<const N: usize> SmallLu<N> {
     /// Solve A x = b in place (`b` becomes x).
     #[inline]
     pub fn solve_in_place(&self, b: &mut [f64; N]) {
-        for i in 0..N {
-            let p = self.swaps[i];
-            if p != i {
-                b.swap(i, p);
+        for (i, &p) in self.swaps.iter().enumerate() {
+            b.swap(i, p);
+        }
+        if N <= UNROLLED {
+            // the loops below with constant trip counts ([`SmallLu::from_rows`])
+            for i in 0..N {
+                let c = b[i];
+                for j in 0..N {
+                    if j > i {
+                        b[j] -= c * self.lu[j][i];
+                    }
+                }
             }
+            for i in (0..N).rev() {
+                let c = b[i] / self.lu[i][i];
+                b[i] = c;
+                for j in 0..N {
+                    if j < i {
+                        b[j] -= c * self.lu[j][i];
+                    }
+                }
+            }
+            return;
         }
         // L y = P b (unit diagonal), column by column as nalgebra does
         for i in 0..N {
             let c = b[i];
-            for j in 0..N {
-                if j > i {
-                    b[j] -= c * self.lu[j][i];
-                }
+            for j in i + 1..N {
+                b[j] -= c * self.lu[j][i];
             }
         }
         // U x = y
         for i in (0..N).rev() {
             let c = b[i] / self.lu[i][i];
             b[i] = c;
-            for j in 0..N {
-                if j < i {
-                    b[j] -= c * self.lu[j][i];
-                }
+            for j in 0..i {
+                b[j] -= c * self.lu[j][i];
             }
         }
     }
 }
+
+/// Largest N whose factorisation and solve run as loops of constant trip count, which the
+/// compiler unrolls (beyond it the unrolled code outgrows the loops: measured on the 4 × 4
+/// and the 8 × 8, callgrind).
+const UNROLLED: usize = 4;
 
 #[cfg(test)]
 mod tests {
@@ -155,6 +181,34 @@ mod tests {
                     let want = if k < j { l[(j, k)] } else { u[(j, k)] };
                     assert_eq!(mine.lu[j][k].to_bits(), want.to_bits(), "case {case}, lu[{j}][{k}]");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_unrolled_4x4_equals_nalgebra_lu_to_the_last_bit() {
+        let mut seed: u64 = 0x853c49e6748fea9b;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for case in 0..200 {
+            let mut a = SMatrix::<f64, 4, 4>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
+            if case % 3 == 0 {
+                a[(0, 0)] = 0.0;
+            }
+            let b = SVector::<f64, 4>::from_fn(|_, _| next());
+            let mine = SmallLu::new(&a).expect("regular");
+            let theirs = a.lu();
+            let mut x = [0.0; 4];
+            x.copy_from_slice(b.as_slice());
+            mine.solve_in_place(&mut x);
+            let mut y = b;
+            assert!(theirs.solve_mut(&mut y));
+            for i in 0..4 {
+                assert_eq!(x[i].to_bits(), y[i].to_bits(), "case {case}, x[{i}]");
             }
         }
     }
