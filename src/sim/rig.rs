@@ -14,9 +14,9 @@
 //!
 //! Kernel: the equations in fixed-size 8-vectors (no heap allocation in a step): M is
 //! diagonal, C = ΩG has two entries, K the brackets' diagonal; each journal map is
-//! e = R r − h (R 2 × 4 on the rotor, h the bearing's housing). The tangent is an arrow
-//! matrix, factorised by eliminating the two housings and the rotor's 4 × 4 Schur complement
-//! ([`tangent`]), on the stack. A factorisation and the residual at its point share one
+//! e = B q = (x + ρ θy − x_h, y − ρ θx − y_h) with the journal's arm ρ and its housing's
+//! (x_h, y_h), each column of B one nonzero: the tangent is assembled on the entries each
+//! journal meets ([`tangent_rows`]) and factorised on the stack ([`SmallLu`]). A factorisation and the residual at its point share one
 //! evaluation of each bearing's law (force and tangent,
 //! [`JournalForce::evaluate_tangent`]); the other iterations evaluate the force alone
 //! ([`JournalForce::evaluate_force`]). The unbalance's direction is that of the point's rotor
@@ -38,8 +38,6 @@
 //! the rotor angle continuing from the pre-roll (only its value mod 2π matters), so that
 //! outputs begin on the periodic orbit.
 
-mod tangent;
-
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
 use crate::bearing::force::{JournalForce, JournalTangent};
@@ -48,11 +46,11 @@ use crate::bytes::{Reader, Writer};
 use crate::machine::Machine;
 use crate::mechanics::tilting_pad_rig::{RigParams, NDOF};
 use crate::solver::genalpha::Kinematics;
+use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, Matrix2, Matrix4, SVector, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix2, SVector};
 use std::sync::Arc;
-use tangent::RigLu;
 
 type V8 = SVector<f64, NDOF>;
 
@@ -91,7 +89,7 @@ pub struct RigSim {
     k_bracket: f64,
     arms: [f64; 2],
     pub forces: JournalForces,
-    lu: RigLu,
+    lu: Option<SmallLu<NDOF>>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
     /// The unbalance's direction (sin, cos) of the angle Θ + unbalance angle it was last
@@ -126,7 +124,7 @@ impl RigSim {
             int: Integration::new(&settings, Refactorisation::default(), State::zeros(NDOF, 0)),
             settings,
             forces,
-            lu: RigLu::default(),
+            lu: None,
             max_eps: 0.0,
             unbalance_dir: (f64::NAN, 0.0, 0.0),
             p,
@@ -272,19 +270,67 @@ impl RigSim {
         out.as_mut_slice().copy_from_slice(r.as_slice());
     }
 
-    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised ([`tangent`]).
+    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised ([`SmallLu`]).
     fn factorise_with(&mut self, c: &Coefficients, st: &[JournalTangent; 2]) -> Result<(), String> {
-        let mut a0 = Matrix4::from_diagonal(&Vector4::from_fn(|i, _| self.m[i] * c.a));
-        a0[(2, 3)] += c.v * self.jp_omega;
-        a0[(3, 2)] -= c.v * self.jp_omega;
-        // the housings' own diagonal: one mass and one bracket stiffness for all four DOFs
-        let s = self.m[4] * c.a + c.q * self.k_bracket;
         let d: [Matrix2<f64>; 2] = std::array::from_fn(|i| st[i].dfde * c.q + st[i].dfdv * c.v);
-        if !self.lu.factorise(&a0, s, self.arms, &d) {
-            return Err("integration failed: effective matrix is singular".into());
-        }
+        let j = tangent_rows(&self.m, self.jp_omega, self.k_bracket, self.arms, c, &d);
+        self.lu = Some(SmallLu::from_rows(j).ok_or("integration failed: effective matrix is singular")?);
         Ok(())
     }
+}
+
+/// The nonzero of column `k` of journal `i`'s map B = [I, ρ L, −I on housing i] (arm ρ):
+/// its row and value (every column of B has one nonzero, or none: then `None`).
+#[inline]
+fn journal_entry(i: usize, rho: f64, k: usize) -> Option<(usize, f64)> {
+    match k {
+        0 => Some((0, 1.0)),
+        1 => Some((1, 1.0)),
+        2 => Some((1, -rho)),
+        3 => Some((0, rho)),
+        _ if k == 4 + 2 * i => Some((0, -1.0)),
+        _ if k == 5 + 2 * i => Some((1, -1.0)),
+        _ => None,
+    }
+}
+
+/// The rows of the tangent c_a M + c_v C + c_q K − Σ B_iᵀ D_i B_i with the films' Newton
+/// blocks D_i = c_q ∂F/∂e + c_v ∂F/∂ė: B_i has one nonzero b(k) in each column k, in row
+/// m(k), so (B_iᵀ D_i B_i)_jk = (b(j) D_i[m(j), m(k)]) b(k), the products of the dense
+/// (B_iᵀ D_i) B_i in their order (the terms with a zero of B are exact zeros): the dense
+/// product's values, on the 6 × 6 entries each journal meets.
+fn tangent_rows(
+    m: &V8,
+    jp_omega: f64,
+    k_bracket: f64,
+    arms: [f64; 2],
+    c: &Coefficients,
+    d: &[Matrix2<f64>; 2],
+) -> [[f64; NDOF]; NDOF] {
+    let mut j = [[0.0; NDOF]; NDOF];
+    for (i, row) in j.iter_mut().enumerate() {
+        row[i] = m[i] * c.a;
+    }
+    j[2][3] += c.v * jp_omega;
+    j[3][2] -= c.v * jp_omega;
+    for (i, row) in j.iter_mut().enumerate().skip(4) {
+        row[i] += c.q * k_bracket;
+    }
+    for (i, (&rho, d)) in arms.iter().zip(d).enumerate() {
+        let cols = [0, 1, 2, 3, 4 + 2 * i, 5 + 2 * i];
+        for &r in &cols {
+            let Some((mr, br)) = journal_entry(i, rho, r) else {
+                continue;
+            };
+            for &k in &cols {
+                let Some((mk, bk)) = journal_entry(i, rho, k) else {
+                    continue;
+                };
+                j[r][k] -= (br * d[(mr, mk)]) * bk;
+            }
+        }
+    }
+    j
 }
 
 impl Dynamics for RigSim {
@@ -337,13 +383,12 @@ impl Dynamics for RigSim {
     }
 
     fn solve_in_place(&mut self, r: &mut DVector<f64>) -> Result<(), String> {
+        let lu = self.lu.as_ref().ok_or("no factorised tangent")?;
         let x: &mut [f64; NDOF] = r
             .as_mut_slice()
             .try_into()
             .map_err(|_| "residual of the wrong length")?;
-        if !self.lu.solve_in_place(x) {
-            return Err("no factorised tangent".into());
-        }
+        lu.solve_in_place(x);
         Ok(())
     }
 
@@ -449,7 +494,7 @@ impl MachineSim for RigSim {
         let mut int = self.int.clone();
         int.load(r, NDOF, 0)?;
         self.int = int;
-        self.lu.clear();
+        self.lu = None;
         Ok(())
     }
 
@@ -564,5 +609,60 @@ impl super::equations::Equations for RigSim {
         self.forces.omega = omega;
         self.int.stepper.invalidate();
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::stepper::Scheme;
+
+    #[test]
+    fn the_tangent_rows_are_the_dense_products_to_the_last_bit() {
+        let p = RigParams {
+            mass: 12.0,
+            j_d: 0.1685,
+            j_p: 0.01772,
+            span: 0.45,
+            bracket_k: 5e8,
+            housing_mass: 0.5,
+            speed: 157.0,
+            steps_per_rev: 480,
+            unbalance_mass: 0.08,
+            unbalance_radius: 0.07,
+            unbalance_angle: 0.0,
+        };
+        let mm = p.mass_matrix();
+        let m = V8::from_fn(|i, _| mm[(i, i)]);
+        let c = Scheme::new(0.9).coefficients(8.3e-5);
+        let b = p.journal_maps();
+        let mut g: u64 = 0x2545f4914f6cdd1d;
+        let mut next = move || {
+            g ^= g << 13;
+            g ^= g >> 7;
+            g ^= g << 17;
+            (g >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for case in 0..100 {
+            let d: [Matrix2<f64>; 2] =
+                std::array::from_fn(|_| Matrix2::from_fn(|_, _| next() * 10f64.powi((6.0 * next()) as i32)));
+            let jp = p.j_p * p.speed;
+            let rows = tangent_rows(&m, jp, p.bracket_k, p.journal_arms(), &c, &d);
+            // the dense assembly it replaces
+            let mut j = nalgebra::SMatrix::<f64, NDOF, NDOF>::from_diagonal(&(m * c.a));
+            j[(2, 3)] += c.v * jp;
+            j[(3, 2)] -= c.v * jp;
+            for i in 4..NDOF {
+                j[(i, i)] += c.q * p.bracket_k;
+            }
+            for (b, d) in b.iter().zip(&d) {
+                j -= b.transpose() * d * b;
+            }
+            for r in 0..NDOF {
+                for k in 0..NDOF {
+                    assert_eq!(rows[r][k], j[(r, k)], "case {case}: J[{r}][{k}]");
+                }
+            }
+        }
     }
 }
