@@ -188,24 +188,28 @@ impl RigParams {
         k
     }
 
-    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing.
-    pub fn journal_maps(&self) -> [SMatrix<f64, 2, NDOF>; 2] {
+    /// The arm ρ of each journal, upper and lower (ρ = ±span/2): the journal's displacement
+    /// relative to its housing is e = (x + ρ θy − x_h, y − ρ θx − y_h), the housing's DOFs
+    /// 4, 5 (upper) and 6, 7 (lower) ([`RigParams::journal_maps`]).
+    pub fn journal_arms(&self) -> [f64; 2] {
         let a = self.span / 2.0;
-        let mut bu = SMatrix::<f64, 2, NDOF>::zeros();
-        bu[(0, 0)] = 1.0;
-        bu[(0, 3)] = a;
-        bu[(0, 4)] = -1.0;
-        bu[(1, 1)] = 1.0;
-        bu[(1, 2)] = -a;
-        bu[(1, 5)] = -1.0;
-        let mut bl = SMatrix::<f64, 2, NDOF>::zeros();
-        bl[(0, 0)] = 1.0;
-        bl[(0, 3)] = -a;
-        bl[(0, 6)] = -1.0;
-        bl[(1, 1)] = 1.0;
-        bl[(1, 2)] = a;
-        bl[(1, 7)] = -1.0;
-        [bu, bl]
+        [a, -a]
+    }
+
+    /// Journal-minus-housing displacement maps e = B q of the upper and lower bearing
+    /// ([`RigParams::journal_arms`]).
+    pub fn journal_maps(&self) -> [SMatrix<f64, 2, NDOF>; 2] {
+        let arms = self.journal_arms();
+        std::array::from_fn(|i| {
+            let mut b = SMatrix::<f64, 2, NDOF>::zeros();
+            b[(0, 0)] = 1.0;
+            b[(0, 3)] = arms[i];
+            b[(0, 4 + 2 * i)] = -1.0;
+            b[(1, 1)] = 1.0;
+            b[(1, 2)] = -arms[i];
+            b[(1, 5 + 2 * i)] = -1.0;
+            b
+        })
     }
 
     /// Unbalance force m_u r Ω² at rotor angle Θ ([PaperA, eq. 14]).

@@ -12,12 +12,16 @@
 //! 1/`rig.steps_per_revolution` of a revolution. A sub-step whose journal left a bearing's
 //! coefficient map is discarded.
 //!
-//! Kernel: the equations in fixed-size 8-vectors and 8 × 8 matrices (no heap allocation in
-//! a step): M is diagonal, C = ΩG has two entries, K the brackets' diagonal; the two journal
-//! maps e = B q are 2 × 8; the tangent factorised on the stack ([`SmallLu`]). A factorisation
-//! and the residual at its point share one evaluation of each bearing's law (force and
-//! tangent); the other iterations evaluate the force alone
-//! ([`JournalForce::evaluate_force`]).
+//! Kernel: the equations in fixed-size 8-vectors (no heap allocation in a step): M is
+//! diagonal, C = ΩG has two entries, K the brackets' diagonal; each journal map is
+//! e = B q = (x + ρ θy − x_h, y − ρ θx − y_h) with the journal's arm ρ and its housing's
+//! (x_h, y_h), each column of B one nonzero: the tangent is assembled on the entries each
+//! journal meets ([`tangent_rows`]) and factorised on the stack ([`SmallLu`]). A factorisation and the residual at its point share one
+//! evaluation of each bearing's law (force and tangent,
+//! [`JournalForce::evaluate_tangent`]); the other iterations evaluate the force alone
+//! ([`JournalForce::evaluate_force`]). The unbalance's direction is that of the point's rotor
+//! angle, the same at every iteration of a sub-step (Θ is prescribed): it is kept from one
+//! evaluation to the next while Θ stays.
 //!
 //! Speed: the rig turns at the parameter `rig.speed` [rad/s]; the FMU input `f_grid` is not
 //! used (a test rig has no grid), nor `excitation` (no magnetic field), nor `T_hyd` and
@@ -36,8 +40,7 @@
 
 use super::*;
 use crate::bearing::coupling::{AttachedBearing, JournalForces};
-use crate::bearing::force::BearingState;
-use crate::bearing::force::JournalForce;
+use crate::bearing::force::{JournalForce, JournalTangent};
 use crate::bearing::map_cache::MapContext;
 use crate::bytes::{Reader, Writer};
 use crate::machine::Machine;
@@ -46,11 +49,10 @@ use crate::solver::genalpha::Kinematics;
 use crate::solver::small_lu::SmallLu;
 use crate::solver::stepper::Refactorisation;
 use crate::solver::stepper::{Coefficients, Point};
-use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix2, SVector};
 use std::sync::Arc;
 
 type V8 = SVector<f64, NDOF>;
-type M8 = SMatrix<f64, NDOF, NDOF>;
 
 /// Most revolutions run before t0 when `init.steady_state` is set
 /// ([`crate::limits::PREROLL_MAX_REVOLUTIONS`]; the rig stops earlier once its state is periodic,
@@ -80,15 +82,19 @@ pub struct RigSim {
     settings: SolverSettings,
     /// Time, rotor angle Θ = Ω t, the 8 DOFs.
     int: Integration,
-    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journal maps B.
+    /// diag M, the gyroscopic entry J_p Ω, the bracket stiffness, the journals' arms ρ
+    /// (e = (x + ρ θy − x_h, y − ρ θx − y_h)).
     m: V8,
     jp_omega: f64,
     k_bracket: f64,
-    b: [SMatrix<f64, 2, NDOF>; 2],
+    arms: [f64; 2],
     pub forces: JournalForces,
     lu: Option<SmallLu<NDOF>>,
     /// Largest ε seen by the kernel since the last admissibility check.
     max_eps: f64,
+    /// The unbalance's direction (sin, cos) of the angle Θ + unbalance angle it was last
+    /// taken at (a function of that angle alone, kept while it stays).
+    unbalance_dir: (f64, f64, f64),
 }
 
 impl RigSim {
@@ -114,12 +120,13 @@ impl RigSim {
             m: V8::from_fn(|i, _| mm[(i, i)]),
             jp_omega: p.j_p * p.speed,
             k_bracket: p.bracket_k,
-            b: [bu, bl],
+            arms: p.journal_arms(),
             int: Integration::new(&settings, Refactorisation::default(), State::zeros(NDOF, 0)),
             settings,
             forces,
             lu: None,
             max_eps: 0.0,
+            unbalance_dir: (f64::NAN, 0.0, 0.0),
             p,
         }
     }
@@ -195,18 +202,20 @@ impl RigSim {
 }
 
 impl RigSim {
-    /// The journal displacement and velocity of bearing `i` at (q, v).
+    /// The journal displacement and velocity of bearing `i` at (q, v):
+    /// e = (x + ρ θy − x_h, y − ρ θx − y_h).
     fn journal(&self, i: usize, q: &V8, v: &V8) -> ([f64; 2], [f64; 2]) {
-        let (e, ed) = (self.b[i] * q, self.b[i] * v);
-        ([e[0], e[1]], [ed[0], ed[1]])
+        let (rho, h) = (self.arms[i], 4 + 2 * i);
+        let e = |q: &V8| [q[0] + rho * q[3] - q[h], q[1] - rho * q[2] - q[h + 1]];
+        (e(q), e(v))
     }
 
     /// Both bearings' law at (q, v): force, tangent, ε (the largest ε is kept for the range
     /// check).
-    fn bearings(&mut self, q: &V8, v: &V8) -> [BearingState; 2] {
+    fn bearings(&mut self, q: &V8, v: &V8) -> [JournalTangent; 2] {
         let st = |i: usize| {
             let (e, ed) = self.journal(i, q, v);
-            self.forces.bearings[i].law.evaluate(e, ed, self.p.speed)
+            self.forces.bearings[i].law.evaluate_tangent(e, ed, self.p.speed)
         };
         let s = [st(0), st(1)];
         self.max_eps = self.max_eps.max(s[0].eps).max(s[1].eps);
@@ -225,11 +234,23 @@ impl RigSim {
         [s0.0, s1.0]
     }
 
-    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces given.
-    fn residual_with(&self, at: &Point, forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
+    /// (sin, cos) of the unbalance's angle Θ + unbalance angle at rotor angle `theta`, kept
+    /// from the last call while the angle is the same.
+    fn unbalance_direction(&mut self, theta: f64) -> (f64, f64) {
+        let angle = theta + self.p.unbalance_angle;
+        if angle != self.unbalance_dir.0 {
+            let (sn, cs) = angle.sin_cos();
+            self.unbalance_dir = (angle, sn, cs);
+        }
+        (self.unbalance_dir.1, self.unbalance_dir.2)
+    }
+
+    /// M a + C v + K q − F_unbalance(Θ) − Σ Bᵀ F(B q, B v), the bearings' forces and the
+    /// unbalance's direction (sin, cos) given; Bᵀ F = (F_x, F_y, −ρ F_y, ρ F_x) on the rotor,
+    /// −F on the housing.
+    fn residual_with(&self, at: &Point, (sn, cs): (f64, f64), forces: &[[f64; 2]; 2], out: &mut DVector<f64>) {
         let (q, v, a) = (&at.q, &at.v, &at.a);
         let fu = self.p.unbalance_mass * self.p.unbalance_radius * self.p.speed * self.p.speed;
-        let (sn, cs) = (at.theta + self.p.unbalance_angle).sin_cos();
         let mut r = V8::from_fn(|i, _| self.m[i] * a[i]);
         r[2] += self.jp_omega * v[3];
         r[3] -= self.jp_omega * v[2];
@@ -238,27 +259,78 @@ impl RigSim {
         }
         r[0] -= fu * cs;
         r[1] -= fu * sn;
-        for (b, f) in self.b.iter().zip(forces) {
-            r -= b.transpose() * Vector2::new(f[0], f[1]);
+        for (i, (&rho, f)) in self.arms.iter().zip(forces).enumerate() {
+            r[0] -= f[0];
+            r[1] -= f[1];
+            r[2] += rho * f[1];
+            r[3] -= rho * f[0];
+            r[4 + 2 * i] += f[0];
+            r[5 + 2 * i] += f[1];
         }
         out.as_mut_slice().copy_from_slice(r.as_slice());
     }
 
-    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised.
-    fn factorise_with(&mut self, c: &Coefficients, st: &[BearingState; 2]) -> Result<(), String> {
-        let mut j = M8::from_diagonal(&(self.m * c.a));
-        j[(2, 3)] += c.v * self.jp_omega;
-        j[(3, 2)] -= c.v * self.jp_omega;
-        for i in 4..NDOF {
-            j[(i, i)] += c.q * self.k_bracket;
-        }
-        for (b, s) in self.b.iter().zip(st) {
-            j -= b.transpose() * (s.dfde * c.q + s.dfdv * c.v) * b;
-        }
-        let lu = SmallLu::new(&j).ok_or("integration failed: effective matrix is singular")?;
-        self.lu = Some(lu);
+    /// c_a M + c_v C + c_q K − Σ Bᵀ(c_q ∂F/∂e + c_v ∂F/∂ė)B, factorised ([`SmallLu`]).
+    fn factorise_with(&mut self, c: &Coefficients, st: &[JournalTangent; 2]) -> Result<(), String> {
+        let d: [Matrix2<f64>; 2] = std::array::from_fn(|i| st[i].dfde * c.q + st[i].dfdv * c.v);
+        let j = tangent_rows(&self.m, self.jp_omega, self.k_bracket, self.arms, c, &d);
+        self.lu = Some(SmallLu::from_rows(j).ok_or("integration failed: effective matrix is singular")?);
         Ok(())
     }
+}
+
+/// The nonzero of column `k` of journal `i`'s map B = [I, ρ L, −I on housing i] (arm ρ):
+/// its row and value (every column of B has one nonzero, or none: then `None`).
+#[inline]
+fn journal_entry(i: usize, rho: f64, k: usize) -> Option<(usize, f64)> {
+    match k {
+        0 => Some((0, 1.0)),
+        1 => Some((1, 1.0)),
+        2 => Some((1, -rho)),
+        3 => Some((0, rho)),
+        _ if k == 4 + 2 * i => Some((0, -1.0)),
+        _ if k == 5 + 2 * i => Some((1, -1.0)),
+        _ => None,
+    }
+}
+
+/// The rows of the tangent c_a M + c_v C + c_q K − Σ B_iᵀ D_i B_i with the films' Newton
+/// blocks D_i = c_q ∂F/∂e + c_v ∂F/∂ė: B_i has one nonzero b(k) in each column k, in row
+/// m(k), so (B_iᵀ D_i B_i)_jk = (b(j) D_i[m(j), m(k)]) b(k), the products of the dense
+/// (B_iᵀ D_i) B_i in their order (the terms with a zero of B are exact zeros): the dense
+/// product's values, on the 6 × 6 entries each journal meets.
+fn tangent_rows(
+    m: &V8,
+    jp_omega: f64,
+    k_bracket: f64,
+    arms: [f64; 2],
+    c: &Coefficients,
+    d: &[Matrix2<f64>; 2],
+) -> [[f64; NDOF]; NDOF] {
+    let mut j = [[0.0; NDOF]; NDOF];
+    for (i, row) in j.iter_mut().enumerate() {
+        row[i] = m[i] * c.a;
+    }
+    j[2][3] += c.v * jp_omega;
+    j[3][2] -= c.v * jp_omega;
+    for (i, row) in j.iter_mut().enumerate().skip(4) {
+        row[i] += c.q * k_bracket;
+    }
+    for (i, (&rho, d)) in arms.iter().zip(d).enumerate() {
+        let cols = [0, 1, 2, 3, 4 + 2 * i, 5 + 2 * i];
+        for &r in &cols {
+            let Some((mr, br)) = journal_entry(i, rho, r) else {
+                continue;
+            };
+            for &k in &cols {
+                let Some((mk, bk)) = journal_entry(i, rho, k) else {
+                    continue;
+                };
+                j[r][k] -= (br * d[(mr, mk)]) * bk;
+            }
+        }
+    }
+    j
 }
 
 impl Dynamics for RigSim {
@@ -278,7 +350,8 @@ impl Dynamics for RigSim {
             V8::from_column_slice(at.v.as_slice()),
         );
         let f = self.bearing_forces(&q, &v);
-        self.residual_with(at, &f, out);
+        let dir = self.unbalance_direction(at.theta);
+        self.residual_with(at, dir, &f, out);
         Ok(())
     }
 
@@ -298,7 +371,8 @@ impl Dynamics for RigSim {
         );
         let st = self.bearings(&q, &v);
         self.factorise_with(c, &st)?;
-        self.residual_with(at, &st.map(|s| s.force), out);
+        let dir = self.unbalance_direction(at.theta);
+        self.residual_with(at, dir, &st.map(|s| s.force), out);
         Ok(())
     }
 
@@ -535,5 +609,60 @@ impl super::equations::Equations for RigSim {
         self.forces.omega = omega;
         self.int.stepper.invalidate();
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::stepper::Scheme;
+
+    #[test]
+    fn the_tangent_rows_are_the_dense_products_to_the_last_bit() {
+        let p = RigParams {
+            mass: 12.0,
+            j_d: 0.1685,
+            j_p: 0.01772,
+            span: 0.45,
+            bracket_k: 5e8,
+            housing_mass: 0.5,
+            speed: 157.0,
+            steps_per_rev: 480,
+            unbalance_mass: 0.08,
+            unbalance_radius: 0.07,
+            unbalance_angle: 0.0,
+        };
+        let mm = p.mass_matrix();
+        let m = V8::from_fn(|i, _| mm[(i, i)]);
+        let c = Scheme::new(0.9).coefficients(8.3e-5);
+        let b = p.journal_maps();
+        let mut g: u64 = 0x2545f4914f6cdd1d;
+        let mut next = move || {
+            g ^= g << 13;
+            g ^= g >> 7;
+            g ^= g << 17;
+            (g >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for case in 0..100 {
+            let d: [Matrix2<f64>; 2] =
+                std::array::from_fn(|_| Matrix2::from_fn(|_, _| next() * 10f64.powi((6.0 * next()) as i32)));
+            let jp = p.j_p * p.speed;
+            let rows = tangent_rows(&m, jp, p.bracket_k, p.journal_arms(), &c, &d);
+            // the dense assembly it replaces
+            let mut j = nalgebra::SMatrix::<f64, NDOF, NDOF>::from_diagonal(&(m * c.a));
+            j[(2, 3)] += c.v * jp;
+            j[(3, 2)] -= c.v * jp;
+            for i in 4..NDOF {
+                j[(i, i)] += c.q * p.bracket_k;
+            }
+            for (b, d) in b.iter().zip(&d) {
+                j -= b.transpose() * d * b;
+            }
+            for r in 0..NDOF {
+                for k in 0..NDOF {
+                    assert_eq!(rows[r][k], j[(r, k)], "case {case}: J[{r}][{k}]");
+                }
+            }
+        }
     }
 }

@@ -22,14 +22,22 @@ pub struct SmallLu<const N: usize> {
 }
 
 impl<const N: usize> SmallLu<N> {
+    /// The factors of the identity (no swaps).
+    pub fn identity() -> Self {
+        SmallLu {
+            lu: std::array::from_fn(|j| std::array::from_fn(|k| if j == k { 1.0 } else { 0.0 })),
+            swaps: std::array::from_fn(|i| i),
+        }
+    }
+
     /// Factorise `a`; `None` when a pivot is exactly zero (the matrix is singular).
     pub fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
-        let mut lu = [[0.0; N]; N];
-        for (j, row) in lu.iter_mut().enumerate() {
-            for (k, x) in row.iter_mut().enumerate() {
-                *x = a[(j, k)];
-            }
-        }
+        Self::from_rows(std::array::from_fn(|j| std::array::from_fn(|k| a[(j, k)])))
+    }
+
+    /// Factorise the matrix of rows `lu[j][k]` ([`SmallLu::new`] without the copy).
+    #[inline]
+    pub fn from_rows(mut lu: [[f64; N]; N]) -> Option<Self> {
         let mut swaps = [0; N];
         let mut singular = false;
         for i in 0..N {
@@ -50,13 +58,29 @@ impl<const N: usize> SmallLu<N> {
             }
             lu.swap(i, piv);
             let inv = 1.0 / diag;
-            let (top, below) = lu.split_at_mut(i + 1);
-            let pivot_row = &top[i];
-            for row in below.iter_mut() {
-                let l = row[i] * inv;
-                row[i] = l;
-                for k in i + 1..N {
-                    row[k] -= pivot_row[k] * l;
+            if N <= UNROLLED {
+                // the same updates by loops of constant trip count, the triangle a condition
+                // (unrolled whole by the compiler for a small N)
+                for j in 0..N {
+                    if j > i {
+                        let l = lu[j][i] * inv;
+                        lu[j][i] = l;
+                        for k in 0..N {
+                            if k > i {
+                                lu[j][k] -= lu[i][k] * l;
+                            }
+                        }
+                    }
+                }
+            } else {
+                let (top, below) = lu.split_at_mut(i + 1);
+                let pivot_row = &top[i];
+                for row in below.iter_mut() {
+                    let l = row[i] * inv;
+                    row[i] = l;
+                    for k in i + 1..N {
+                        row[k] -= pivot_row[k] * l;
+                    }
                 }
             }
         }
@@ -64,9 +88,31 @@ impl<const N: usize> SmallLu<N> {
     }
 
     /// Solve A x = b in place (`b` becomes x).
+    #[inline]
     pub fn solve_in_place(&self, b: &mut [f64; N]) {
         for (i, &p) in self.swaps.iter().enumerate() {
             b.swap(i, p);
+        }
+        if N <= UNROLLED {
+            // the loops below with constant trip counts ([`SmallLu::from_rows`])
+            for i in 0..N {
+                let c = b[i];
+                for j in 0..N {
+                    if j > i {
+                        b[j] -= c * self.lu[j][i];
+                    }
+                }
+            }
+            for i in (0..N).rev() {
+                let c = b[i] / self.lu[i][i];
+                b[i] = c;
+                for j in 0..N {
+                    if j < i {
+                        b[j] -= c * self.lu[j][i];
+                    }
+                }
+            }
+            return;
         }
         // L y = P b (unit diagonal), column by column as nalgebra does
         for i in 0..N {
@@ -85,6 +131,11 @@ impl<const N: usize> SmallLu<N> {
         }
     }
 }
+
+/// Largest N whose factorisation and solve run as loops of constant trip count, which the
+/// compiler unrolls (beyond it the unrolled code outgrows the loops: measured on the 4 × 4
+/// and the 8 × 8, callgrind).
+const UNROLLED: usize = 4;
 
 #[cfg(test)]
 mod tests {
@@ -135,10 +186,42 @@ mod tests {
     }
 
     #[test]
+    fn the_unrolled_4x4_equals_nalgebra_lu_to_the_last_bit() {
+        let mut seed: u64 = 0x853c49e6748fea9b;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for case in 0..200 {
+            let mut a = SMatrix::<f64, 4, 4>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
+            if case % 3 == 0 {
+                a[(0, 0)] = 0.0;
+            }
+            let b = SVector::<f64, 4>::from_fn(|_, _| next());
+            let mine = SmallLu::new(&a).expect("regular");
+            let theirs = a.lu();
+            let mut x = [0.0; 4];
+            x.copy_from_slice(b.as_slice());
+            mine.solve_in_place(&mut x);
+            let mut y = b;
+            assert!(theirs.solve_mut(&mut y));
+            for i in 0..4 {
+                assert_eq!(x[i].to_bits(), y[i].to_bits(), "case {case}, x[{i}]");
+            }
+        }
+    }
+
+    #[test]
     fn a_singular_matrix_is_refused() {
         let mut a = SMatrix::<f64, 3, 3>::identity();
         a[(1, 1)] = 0.0;
         assert!(SmallLu::new(&a).is_none());
+        assert_eq!(
+            SmallLu::new(&SMatrix::<f64, 3, 3>::identity()),
+            Some(SmallLu::identity())
+        );
         let x = SmallLu::new(&(SMatrix::<f64, 3, 3>::identity() * 2.0)).expect("regular");
         let mut b = [2.0, 4.0, 6.0];
         x.solve_in_place(&mut b);
