@@ -182,6 +182,18 @@ impl State {
         }
     }
 
+    /// Exchange the contents of `self` and `o` field by field (the vectors' buffers, not
+    /// their elements: no allocation, no copy of the values).
+    fn swap(&mut self, o: &mut State) {
+        std::mem::swap(&mut self.t, &mut o.t);
+        std::mem::swap(&mut self.theta, &mut o.theta);
+        std::mem::swap(&mut self.x.q, &mut o.x.q);
+        std::mem::swap(&mut self.x.v, &mut o.x.v);
+        std::mem::swap(&mut self.x.a, &mut o.x.a);
+        std::mem::swap(&mut self.y, &mut o.y);
+        std::mem::swap(&mut self.yd, &mut o.yd);
+    }
+
     /// Write t, Θ, q, v, a, y, ẏ (fixed-endian; part of a simulation's serialized state).
     pub fn save(&self, w: &mut Writer) {
         w.f64(self.t);
@@ -703,7 +715,7 @@ impl GroupMax {
             finite: true,
         };
         let mut apply = |group: usize, lo: usize, hi: usize| {
-            let (mut dm, mut xm) = (g.d[group], g.x[group]);
+            let (mut dm, mut xm, mut finite) = (g.d[group], g.x[group], g.finite);
             for (xi, di) in x[lo..hi].iter_mut().zip(&dx[lo..hi]) {
                 *xi -= di;
                 // max(m, |v|) as a comparison (one vector instruction): the same value as
@@ -711,10 +723,11 @@ impl GroupMax {
                 let (da, xa) = (di.abs(), xi.abs());
                 dm = if da > dm { da } else { dm };
                 xm = if xa > xm { xa } else { xm };
-                g.finite &= xi.is_finite();
+                finite &= xi.is_finite();
             }
             g.d[group] = dm;
             g.x[group] = xm;
+            g.finite = finite;
         };
         match slot {
             Some(k) if k < n => {
@@ -889,7 +902,7 @@ impl Stepper {
             }
             next.t = if i + 1 == n { t_end } else { s.t + hs };
             sys.accepted(hs, s, &next);
-            std::mem::swap(s, &mut next);
+            s.swap(&mut next);
         }
         self.work.next = next;
         Ok(())
@@ -928,33 +941,47 @@ impl Stepper {
         // the first iterate's point (unknowns a₁ = a₀: `set_point`'s values, in the same pass)
         let af = g.alpha_f;
         {
+            // the loop-invariant factors, each the expression it was in the loop (the same
+            // operations in the same order: bit for bit the same values)
+            let (cq0, cv0) = (h * h * (0.5 - g.beta), h * (1.0 - g.gamma) * (1.0 - af));
             let (sq, sv, sa) = (&s.x.q.as_slice()[..n], &s.x.v.as_slice()[..n], &s.x.a.as_slice()[..n]);
-            let (qf0, vf0, am0, xs) = (
-                &mut qf0.as_mut_slice()[..n],
-                &mut vf0.as_mut_slice()[..n],
-                &mut am0.as_mut_slice()[..n],
-                &mut x.as_mut_slice()[..n],
-            );
+            let (xs, xy) = x.as_mut_slice().split_at_mut(n);
             let (pq, pv, pa) = (
                 &mut p.q.as_mut_slice()[..n],
                 &mut p.v.as_mut_slice()[..n],
                 &mut p.a.as_mut_slice()[..n],
             );
-            for i in 0..n {
-                let (q0, v0, a0) = (sq[i], sv[i], sa[i]);
-                qf0[i] = q0 + (v0 * h + a0 * (h * h * (0.5 - g.beta))) * (1.0 - af);
-                vf0[i] = v0 + a0 * (h * (1.0 - g.gamma) * (1.0 - af));
-                am0[i] = a0 * g.alpha_m;
-                xs[i] = a0;
-                pq[i] = qf0[i] + a0 * c.q;
-                pv[i] = vf0[i] + a0 * c.v;
-                pa[i] = am0[i] + a0 * c.a;
+            let outs = qf0.as_mut_slice()[..n]
+                .iter_mut()
+                .zip(&mut vf0.as_mut_slice()[..n])
+                .zip(&mut am0.as_mut_slice()[..n])
+                .zip(xs.iter_mut())
+                .zip(pq.iter_mut().zip(pv.iter_mut()).zip(pa.iter_mut()));
+            let ins = sq.iter().zip(sv).zip(sa);
+            for (((((qf, vf), am), xi), ((pqi, pvi), pai)), ((&q0, &v0), &a0)) in outs.zip(ins) {
+                *qf = q0 + (v0 * h + a0 * cq0) * (1.0 - af);
+                *vf = v0 + a0 * cv0;
+                *am = a0 * g.alpha_m;
+                *xi = a0;
+                *pqi = *qf + a0 * c.q;
+                *pvi = *vf + a0 * c.v;
+                *pai = *am + a0 * c.a;
             }
-        }
-        for i in 0..m {
-            yf0[i] = s.y[i] + s.yd[i] * (f.alpha_f * h * (1.0 - f.gamma));
-            ydm0[i] = s.yd[i] * (1.0 - f.alpha_m);
-            x[n + i] = s.yd[i];
+            // (each first-order pass only when there are first-order states: a machine
+            // without them skips the passes' set-up)
+            if m > 0 {
+                let (cy0, cyd0) = (f.alpha_f * h * (1.0 - f.gamma), 1.0 - f.alpha_m);
+                let outs = yf0
+                    .as_mut_slice()
+                    .iter_mut()
+                    .zip(ydm0.as_mut_slice())
+                    .zip(xy.iter_mut());
+                for (((yf, ydm), xi), (&y0, &yd0)) in outs.zip(s.y.as_slice().iter().zip(s.yd.as_slice())) {
+                    *yf = y0 + yd0 * cy0;
+                    *ydm = yd0 * cyd0;
+                    *xi = yd0;
+                }
+            }
         }
         let tf = s.t + (1.0 - g.alpha_f) * h;
         let theta_f0 = s.theta + w * (1.0 - g.alpha_f) * h;
@@ -965,29 +992,30 @@ impl Stepper {
             p.t = tf;
             p.omega_ref = w;
             p.u = u;
-            let (xs, qf0, vf0, am0) = (
-                &x.as_slice()[..n],
-                &qf0.as_slice()[..n],
-                &vf0.as_slice()[..n],
-                &am0.as_slice()[..n],
-            );
-            let (pq, pv, pa) = (
-                &mut p.q.as_mut_slice()[..n],
-                &mut p.v.as_mut_slice()[..n],
-                &mut p.a.as_mut_slice()[..n],
-            );
+            let (xs, xy) = x.as_slice().split_at(n);
+            let (qf0, vf0, am0) = (&qf0.as_slice()[..n], &vf0.as_slice()[..n], &am0.as_slice()[..n]);
             if second {
-                for i in 0..n {
-                    let a1 = xs[i];
-                    pq[i] = qf0[i] + a1 * c.q;
-                    pv[i] = vf0[i] + a1 * c.v;
-                    pa[i] = am0[i] + a1 * c.a;
+                let (pq, pv, pa) = (
+                    &mut p.q.as_mut_slice()[..n],
+                    &mut p.v.as_mut_slice()[..n],
+                    &mut p.a.as_mut_slice()[..n],
+                );
+                let outs = pq.iter_mut().zip(pv.iter_mut()).zip(pa.iter_mut());
+                let ins = xs.iter().zip(qf0).zip(vf0).zip(am0);
+                for (((pqi, pvi), pai), (((&a1, &qf), &vf), &am)) in outs.zip(ins) {
+                    *pqi = qf + a1 * c.q;
+                    *pvi = vf + a1 * c.v;
+                    *pai = am + a1 * c.a;
                 }
             }
-            for i in 0..m {
-                let yd1 = x[n + i];
-                p.y[i] = yf0[i] + yd1 * c.y;
-                p.yd[i] = ydm0[i] + yd1 * c.yd;
+            if m > 0 {
+                let ins = xy.iter().zip(yf0.as_slice()).zip(ydm0.as_slice());
+                for ((pyi, pydi), ((&yd1, &yf), &ydm)) in
+                    p.y.as_mut_slice().iter_mut().zip(p.yd.as_mut_slice()).zip(ins)
+                {
+                    *pyi = yf + yd1 * c.y;
+                    *pydi = ydm + yd1 * c.yd;
+                }
             }
             p.theta = theta_f0 + slot.map_or(0.0, |k| p.q[k] - s.x.q[k]);
         };
@@ -1075,29 +1103,32 @@ impl Stepper {
         // the Newmark and first-order updates into `next`
         next.t = s.t + h;
         {
-            let (sq, sv, sa, xs) = (
-                &s.x.q.as_slice()[..n],
-                &s.x.v.as_slice()[..n],
-                &s.x.a.as_slice()[..n],
-                &x.as_slice()[..n],
-            );
+            let (xs, xy) = x.as_slice().split_at(n);
+            let (sq, sv, sa) = (&s.x.q.as_slice()[..n], &s.x.v.as_slice()[..n], &s.x.a.as_slice()[..n]);
+            let (cq0, cq1, cv0) = (0.5 - g.beta, h * h, 1.0 - g.gamma);
             let Kinematics { q: nq, v: nv, a: na } = &mut next.x;
             let (nq, nv, na) = (
                 &mut nq.as_mut_slice()[..n],
                 &mut nv.as_mut_slice()[..n],
                 &mut na.as_mut_slice()[..n],
             );
-            for i in 0..n {
-                let (q0, v0, a0, a1) = (sq[i], sv[i], sa[i], xs[i]);
-                nq[i] = q0 + v0 * h + (a0 * (0.5 - g.beta) + a1 * g.beta) * (h * h);
-                nv[i] = v0 + (a0 * (1.0 - g.gamma) + a1 * g.gamma) * h;
-                na[i] = a1;
+            let outs = nq.iter_mut().zip(nv.iter_mut()).zip(na.iter_mut());
+            let ins = sq.iter().zip(sv).zip(sa).zip(xs);
+            for (((nqi, nvi), nai), (((&q0, &v0), &a0), &a1)) in outs.zip(ins) {
+                *nqi = q0 + v0 * h + (a0 * cq0 + a1 * g.beta) * cq1;
+                *nvi = v0 + (a0 * cv0 + a1 * g.gamma) * h;
+                *nai = a1;
             }
-        }
-        for i in 0..m {
-            let yd1 = x[n + i];
-            next.y[i] = s.y[i] + (s.yd[i] * (1.0 - f.gamma) + yd1 * f.gamma) * h;
-            next.yd[i] = yd1;
+            if m > 0 {
+                let cy0 = 1.0 - f.gamma;
+                let ins = s.y.as_slice().iter().zip(s.yd.as_slice()).zip(xy);
+                for ((nyi, nydi), ((&y0, &yd0), &yd1)) in
+                    next.y.as_mut_slice().iter_mut().zip(next.yd.as_mut_slice()).zip(ins)
+                {
+                    *nyi = y0 + (yd0 * cy0 + yd1 * f.gamma) * h;
+                    *nydi = yd1;
+                }
+            }
         }
         next.theta = s.theta + w * h + slot.map_or(0.0, |k| next.x.q[k] - s.x.q[k]);
         Ok(())
