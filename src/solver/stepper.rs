@@ -891,17 +891,31 @@ impl Stepper {
         let t_end = s.t + h;
         self.work.size(s.x.q.len(), s.y.len());
         let mut next = std::mem::take(&mut self.work.next);
+        // the sub-steps alternate between `s` and the spare state (no exchange per sub-step);
+        // `in_s`: the last completed sub-step is in `s`, which holds it again on return
+        let mut in_s = true;
         for i in 0..n {
-            if let Err(r) = self.substep_into(sys, s, hs, &mut next) {
+            let (from, to) = if in_s {
+                (&mut *s, &mut next)
+            } else {
+                (&mut next, &mut *s)
+            };
+            let mut done = self.substep_into(sys, from, hs, to);
+            if done.is_ok() {
+                done = sys.admissible(to);
+            }
+            if let Err(r) = done {
+                if !in_s {
+                    s.swap(&mut next);
+                }
                 self.work.next = next;
                 return Err(fail(s, r));
             }
-            if let Err(r) = sys.admissible(&next) {
-                self.work.next = next;
-                return Err(fail(s, r));
-            }
-            next.t = if i + 1 == n { t_end } else { s.t + hs };
-            sys.accepted(hs, s, &next);
+            to.t = if i + 1 == n { t_end } else { from.t + hs };
+            sys.accepted(hs, from, to);
+            in_s = !in_s;
+        }
+        if !in_s {
             s.swap(&mut next);
         }
         self.work.next = next;
