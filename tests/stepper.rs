@@ -526,6 +526,40 @@ fn an_inadmissible_sub_step_is_discarded_with_the_last_good_time() {
     assert!(s.x.q[0] <= 0.5 && (s.x.q[0] - e.time.sin()).abs() < 1e-4);
 }
 
+#[test]
+fn a_failure_after_an_odd_or_even_number_of_sub_steps_leaves_the_last_completed_one() {
+    // `advance` alternates its sub-steps between the caller's state and a spare one: after a
+    // failure the caller's state must be the last completed sub-step whichever held it.
+    // q'' = −q from q = 0, v = 1 in sub-steps of 0.01 s: |q| = sin t passes 0.49 between
+    // t = 0.51 and 0.52 (51 completed sub-steps: odd), 0.5 between 0.52 and 0.53 (52: even).
+    for (limit, last_good) in [(0.49, 0.51), (0.5, 0.52)] {
+        let mut sys = Linear::new(m1(1.0), m1(0.0), m1(1.0));
+        sys.limit = limit;
+        let mut s = State::zeros(1, 0);
+        s.x.v[0] = 1.0;
+        let mut st = Stepper::new(1.0, Refactorisation::default());
+        let e = st.advance(&mut sys, &mut s, 1.0, 0.01).unwrap_err();
+        assert!(e.reason.contains("beyond"), "{}", e.reason);
+        assert!(
+            (e.time - last_good).abs() < 1e-12,
+            "limit {limit}: last good time {}",
+            e.time
+        );
+        assert_eq!(s.t, e.time);
+        // the state of that time, not of the rejected sub-step nor of the one before
+        assert!(
+            s.x.q[0] <= limit && (s.x.q[0] - e.time.sin()).abs() < 1e-4,
+            "limit {limit}: q = {}",
+            s.x.q[0]
+        );
+        assert!(
+            (s.x.v[0] - e.time.cos()).abs() < 1e-3,
+            "limit {limit}: v = {}",
+            s.x.v[0]
+        );
+    }
+}
+
 /// A tangent a factor 20 too small: the iteration diverges.
 struct Wrong(Linear);
 impl Dynamics for Wrong {
