@@ -636,13 +636,7 @@ mod tests {
         let m = V8::from_fn(|i, _| mm[(i, i)]);
         let c = Scheme::new(0.9).coefficients(8.3e-5);
         let b = p.journal_maps();
-        let mut g: u64 = 0x2545f4914f6cdd1d;
-        let mut next = move || {
-            g ^= g << 13;
-            g ^= g >> 7;
-            g ^= g << 17;
-            (g >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = crate::solver::small_lu::test_uniform(0x2545f4914f6cdd1d);
         for case in 0..100 {
             let d: [Matrix2<f64>; 2] =
                 std::array::from_fn(|_| Matrix2::from_fn(|_, _| next() * 10f64.powi((6.0 * next()) as i32)));

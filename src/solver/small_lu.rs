@@ -137,6 +137,18 @@ impl<const N: usize> SmallLu<N> {
 /// and the 8 × 8, callgrind).
 const UNROLLED: usize = 4;
 
+/// A reproducible sequence of uniform numbers in [−½, ½) for the tests' random matrices
+/// (xorshift64 from `seed`, 53 bits per number).
+#[cfg(test)]
+pub(crate) fn test_uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,13 +156,7 @@ mod tests {
 
     #[test]
     fn factors_and_solutions_equal_nalgebra_lu_to_the_last_bit() {
-        let mut seed: u64 = 0x9e3779b97f4a7c15;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = test_uniform(0x9e3779b97f4a7c15);
         for case in 0..200 {
             // entries over many orders (as mass, damping and stiffness terms of a tangent)
             let mut a = SMatrix::<f64, 8, 8>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
@@ -187,13 +193,7 @@ mod tests {
 
     #[test]
     fn the_unrolled_4x4_equals_nalgebra_lu_to_the_last_bit() {
-        let mut seed: u64 = 0x853c49e6748fea9b;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = test_uniform(0x853c49e6748fea9b);
         for case in 0..200 {
             let mut a = SMatrix::<f64, 4, 4>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
             if case % 3 == 0 {
