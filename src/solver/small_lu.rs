@@ -22,14 +22,6 @@ pub struct SmallLu<const N: usize> {
 }
 
 impl<const N: usize> SmallLu<N> {
-    /// The factors of the identity (no swaps).
-    pub fn identity() -> Self {
-        SmallLu {
-            lu: std::array::from_fn(|j| std::array::from_fn(|k| if j == k { 1.0 } else { 0.0 })),
-            swaps: std::array::from_fn(|i| i),
-        }
-    }
-
     /// Factorise `a`; `None` when a pivot is exactly zero (the matrix is singular).
     pub fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
         Self::from_rows(std::array::from_fn(|j| std::array::from_fn(|k| a[(j, k)])))
@@ -58,29 +50,13 @@ impl<const N: usize> SmallLu<N> {
             }
             lu.swap(i, piv);
             let inv = 1.0 / diag;
-            if N <= UNROLLED {
-                // the same updates by loops of constant trip count, the triangle a condition
-                // (unrolled whole by the compiler for a small N)
-                for j in 0..N {
-                    if j > i {
-                        let l = lu[j][i] * inv;
-                        lu[j][i] = l;
-                        for k in 0..N {
-                            if k > i {
-                                lu[j][k] -= lu[i][k] * l;
-                            }
-                        }
-                    }
-                }
-            } else {
-                let (top, below) = lu.split_at_mut(i + 1);
-                let pivot_row = &top[i];
-                for row in below.iter_mut() {
-                    let l = row[i] * inv;
-                    row[i] = l;
-                    for k in i + 1..N {
-                        row[k] -= pivot_row[k] * l;
-                    }
+            let (top, below) = lu.split_at_mut(i + 1);
+            let pivot_row = &top[i];
+            for row in below.iter_mut() {
+                let l = row[i] * inv;
+                row[i] = l;
+                for k in i + 1..N {
+                    row[k] -= pivot_row[k] * l;
                 }
             }
         }
@@ -92,27 +68,6 @@ impl<const N: usize> SmallLu<N> {
     pub fn solve_in_place(&self, b: &mut [f64; N]) {
         for (i, &p) in self.swaps.iter().enumerate() {
             b.swap(i, p);
-        }
-        if N <= UNROLLED {
-            // the loops below with constant trip counts ([`SmallLu::from_rows`])
-            for i in 0..N {
-                let c = b[i];
-                for j in 0..N {
-                    if j > i {
-                        b[j] -= c * self.lu[j][i];
-                    }
-                }
-            }
-            for i in (0..N).rev() {
-                let c = b[i] / self.lu[i][i];
-                b[i] = c;
-                for j in 0..N {
-                    if j < i {
-                        b[j] -= c * self.lu[j][i];
-                    }
-                }
-            }
-            return;
         }
         // L y = P b (unit diagonal), column by column as nalgebra does
         for i in 0..N {
@@ -132,11 +87,6 @@ impl<const N: usize> SmallLu<N> {
     }
 }
 
-/// Largest N whose factorisation and solve run as loops of constant trip count, which the
-/// compiler unrolls (beyond it the unrolled code outgrows the loops: measured on the 4 × 4
-/// and the 8 × 8, callgrind).
-const UNROLLED: usize = 4;
-
 /// A reproducible sequence of uniform numbers in [−½, ½) for the tests' random matrices
 /// (xorshift64 from `seed`, 53 bits per number).
 #[cfg(test)]
@@ -154,63 +104,59 @@ mod tests {
     use super::*;
     use nalgebra::SVector;
 
-    #[test]
-    fn factors_and_solutions_equal_nalgebra_lu_to_the_last_bit() {
-        let mut next = test_uniform(0x9e3779b97f4a7c15);
+    /// 200 random N × N matrices with entries over many orders (as mass, damping and stiffness
+    /// terms of a tangent), every third with a pivot swap forced at the first step: the factors
+    /// and the solution are nalgebra's `LU`'s to the last bit.
+    fn equals_nalgebra_lu<const N: usize>(seed: u64)
+    where
+        nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
+    {
+        let mut next = test_uniform(seed);
         for case in 0..200 {
-            // entries over many orders (as mass, damping and stiffness terms of a tangent)
-            let mut a = SMatrix::<f64, 8, 8>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
+            let mut a = SMatrix::<f64, N, N>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
             if case % 3 == 0 {
                 a[(0, 0)] = 0.0; // a pivot swap forced at the first step
             }
-            let b = SVector::<f64, 8>::from_fn(|_, _| next());
+            let b = SVector::<f64, N>::from_fn(|_, _| next());
             let mine = SmallLu::new(&a).expect("regular");
             let theirs = a.lu();
             assert!(theirs.is_invertible());
-            let mut x = [0.0; 8];
+            let mut x = [0.0; N];
             x.copy_from_slice(b.as_slice());
             mine.solve_in_place(&mut x);
             let mut y = b;
             assert!(theirs.solve_mut(&mut y));
-            for i in 0..8 {
+            for i in 0..N {
                 assert_eq!(
                     x[i].to_bits(),
                     y[i].to_bits(),
-                    "case {case}, x[{i}]: {} vs {}",
+                    "N = {N}, case {case}, x[{i}]: {} vs {}",
                     x[i],
                     y[i]
                 );
             }
             let (l, u) = (theirs.l(), theirs.u());
-            for j in 0..8 {
-                for k in 0..8 {
+            for j in 0..N {
+                for k in 0..N {
                     let want = if k < j { l[(j, k)] } else { u[(j, k)] };
-                    assert_eq!(mine.lu[j][k].to_bits(), want.to_bits(), "case {case}, lu[{j}][{k}]");
+                    assert_eq!(
+                        mine.lu[j][k].to_bits(),
+                        want.to_bits(),
+                        "N = {N}, case {case}, lu[{j}][{k}]"
+                    );
                 }
             }
         }
     }
 
     #[test]
-    fn the_unrolled_4x4_equals_nalgebra_lu_to_the_last_bit() {
-        let mut next = test_uniform(0x853c49e6748fea9b);
-        for case in 0..200 {
-            let mut a = SMatrix::<f64, 4, 4>::from_fn(|_, _| next() * 10f64.powi((8.0 * next()) as i32));
-            if case % 3 == 0 {
-                a[(0, 0)] = 0.0;
-            }
-            let b = SVector::<f64, 4>::from_fn(|_, _| next());
-            let mine = SmallLu::new(&a).expect("regular");
-            let theirs = a.lu();
-            let mut x = [0.0; 4];
-            x.copy_from_slice(b.as_slice());
-            mine.solve_in_place(&mut x);
-            let mut y = b;
-            assert!(theirs.solve_mut(&mut y));
-            for i in 0..4 {
-                assert_eq!(x[i].to_bits(), y[i].to_bits(), "case {case}, x[{i}]");
-            }
-        }
+    fn factors_and_solutions_equal_nalgebra_lu_to_the_last_bit() {
+        equals_nalgebra_lu::<8>(0x9e3779b97f4a7c15);
+    }
+
+    #[test]
+    fn a_4x4_equals_nalgebra_lu_to_the_last_bit() {
+        equals_nalgebra_lu::<4>(0x853c49e6748fea9b);
     }
 
     #[test]
@@ -218,10 +164,12 @@ mod tests {
         let mut a = SMatrix::<f64, 3, 3>::identity();
         a[(1, 1)] = 0.0;
         assert!(SmallLu::new(&a).is_none());
-        assert_eq!(
-            SmallLu::new(&SMatrix::<f64, 3, 3>::identity()),
-            Some(SmallLu::identity())
-        );
+        // the identity's factors are itself, with no swaps
+        let identity = SmallLu {
+            lu: std::array::from_fn(|j| std::array::from_fn(|k| if j == k { 1.0 } else { 0.0 })),
+            swaps: [0, 1, 2],
+        };
+        assert_eq!(SmallLu::new(&SMatrix::<f64, 3, 3>::identity()), Some(identity));
         let x = SmallLu::new(&(SMatrix::<f64, 3, 3>::identity() * 2.0)).expect("regular");
         let mut b = [2.0, 4.0, 6.0];
         x.solve_in_place(&mut b);
